@@ -1,0 +1,95 @@
+// paper §5.1.3: the Action nodes. Each one turns a progress value (the Animation node's output)
+// and the clip's parameters into a change of one object's pose. All allocation-free.
+import { Euler, Quaternion, Vector3 } from 'three';
+import type { CompiledObject, Pose } from './compile';
+import { LATTICE_POINTS, restCoordinate, type LatticeBox } from './ffd';
+import { samplePath, type BakedPath } from './path';
+import type { Axis, BendParams, Center, MotionPathParams, RotateParams, ScaleParams, Vec3 } from './schema';
+
+const DEG = Math.PI / 180;
+const tangent = new Vector3();
+const axis = new Vector3();
+const euler = new Euler();
+const quaternion = new Quaternion();
+const center = new Vector3();
+const direction = new Vector3();
+
+export function axisVector(name: Axis, out: Vector3): Vector3 {
+  const sign = name[0] === '-' ? -1 : 1;
+  return out.set(name[1] === 'X' ? sign : 0, name[1] === 'Y' ? sign : 0, name[1] === 'Z' ? sign : 0);
+}
+
+/** paper §4.2.2 Scale Center / Bend Center: Top Center, Center, Bottom Center or a freeform point. */
+export function centerPoint(box: LatticeBox, option: Center, freeform: Vec3, out: Vector3): Vector3 {
+  if (option === 'freeform') return out.set(freeform[0], freeform[1], freeform[2]);
+  const cx = (box.min[0] + box.max[0]) / 2;
+  const cz = (box.min[2] + box.max[2]) / 2;
+  const y = option === 'topCenter' ? box.max[1] : option === 'bottomCenter' ? box.min[1] : (box.min[1] + box.max[1]) / 2;
+  return out.set(cx, y, cz);
+}
+
+/** Motion Path: position from the spline at `progress`, plus Path Offset; optionally align to it. */
+export function applyMotionPath(path: BakedPath, params: MotionPathParams, progress: number, pose: Pose, align: Quaternion): void {
+  samplePath(path, progress, pose.position, tangent);
+  pose.position.x += params.pathOffset[0];
+  pose.position.y += params.pathOffset[1];
+  pose.position.z += params.pathOffset[2];
+  pose.trail.direction.copy(tangent).negate();
+  if (params.rotateToPath) align.setFromUnitVectors(axisVector(params.alignAxis, axis), tangent);
+}
+
+/** Rotate: Euler angles interpolated linearly from Start to End Rotation, composed onto `spin`. */
+export function applyRotate(params: RotateParams, progress: number, spin: Quaternion): void {
+  const s = params.startRotation, e = params.endRotation;
+  euler.set(
+    (s[0] + (e[0] - s[0]) * progress) * DEG,
+    (s[1] + (e[1] - s[1]) * progress) * DEG,
+    (s[2] + (e[2] - s[2]) * progress) * DEG,
+    'XYZ',
+  );
+  spin.multiply(quaternion.setFromEuler(euler));
+}
+
+/**
+ * Scale (paper §5.1.3): each lattice point is translated by −Scale Center, scaled, and translated
+ * back; the displacement (P − C)(s − 1) is added to the lattice.
+ */
+export function applyScale(object: CompiledObject, params: ScaleParams, progress: number, lattice: Float32Array): void {
+  const { box } = object;
+  centerPoint(box, params.scaleCenter, params.scaleCenterPoint, center);
+  const a = params.startScale, b = params.endScale;
+  const sx = a[0] + (b[0] - a[0]) * progress - 1;
+  const sy = a[1] + (b[1] - a[1]) * progress - 1;
+  const sz = a[2] + (b[2] - a[2]) * progress - 1;
+  for (let p = 0; p < LATTICE_POINTS; p++) {
+    lattice[3 * p] = lattice[3 * p]! + (restCoordinate(box, p, 0) - center.x) * sx;
+    lattice[3 * p + 1] = lattice[3 * p + 1]! + (restCoordinate(box, p, 1) - center.y) * sy;
+    lattice[3 * p + 2] = lattice[3 * p + 2]! + (restCoordinate(box, p, 2) - center.z) * sz;
+  }
+}
+
+/**
+ * Bend Deformation (paper §5.1.3): V_B runs from Bend Origin along Bend Direction; each lattice
+ * point moves by V_B · D_i · Bend Factor, D_i being its distance from the line of V_B. The amount
+ * grows with progress, so a bend clip bends from rest to the full Bend Factor.
+ */
+export function applyBend(object: CompiledObject, params: BendParams, progress: number, lattice: Float32Array): void {
+  const { box } = object;
+  centerPoint(box, params.bendCenter, params.bendCenterPoint, center);
+  if (params.bendDirection === 'freeform') direction.fromArray(params.bendDirectionVector);
+  else axisVector(params.bendDirection, direction);
+  if (direction.lengthSq() === 0) return;
+  direction.normalize();
+  const amount = params.bendFactor * progress;
+  for (let p = 0; p < LATTICE_POINTS; p++) {
+    const vx = restCoordinate(box, p, 0) - center.x;
+    const vy = restCoordinate(box, p, 1) - center.y;
+    const vz = restCoordinate(box, p, 2) - center.z;
+    const along = vx * direction.x + vy * direction.y + vz * direction.z;
+    const distance = Math.hypot(vx - along * direction.x, vy - along * direction.y, vz - along * direction.z);
+    const shift = distance * amount;
+    lattice[3 * p] = lattice[3 * p]! + direction.x * shift;
+    lattice[3 * p + 1] = lattice[3 * p + 1]! + direction.y * shift;
+    lattice[3 * p + 2] = lattice[3 * p + 2]! + direction.z * shift;
+  }
+}

@@ -1,0 +1,124 @@
+// Turns a SceneDoc into flat, pre-resolved data for per-frame evaluation: clusters resolved,
+// curves packed, paths baked, targets as indices, and one reusable Pose per object.
+// Compiled once per document object (documents are immutable; an edit makes a new one).
+import { Euler, Quaternion, Vector3 } from 'three';
+import { presetCluster, resolveCluster, type ResolvedCluster } from './cluster';
+import { easedCurvePoints, packCurve, type PackedCurve } from './curve';
+import { LATTICE_FLOATS, type LatticeBox } from './ffd';
+import modelCatalog from './model-catalog.json';
+import { bakePath, type BakedPath } from './path';
+import type { ScheduleCursor, ClipTiming } from './schedule';
+import type { ActionType, Clip, MotionPathParams, SceneDoc, Track } from './schema';
+
+export interface Pose {
+  objectId: string;
+  position: Vector3;
+  quaternion: Quaternion;
+  scale: Vector3;
+  /** 64 control-point offsets from the rest lattice, xyz each (model space). */
+  lattice: Float32Array;
+  /** Motion trail state for staging: direction opposite to the motion, and length (0 = none). */
+  trail: { direction: Vector3; length: number };
+}
+
+export interface CompiledClip extends ClipTiming {
+  curve: PackedCurve;
+  params: Clip['params'];
+  /** Baked path of a motion path clip. */
+  path: BakedPath | null;
+}
+
+export interface CompiledTrack {
+  action: ActionType;
+  targets: Int32Array;
+  clips: CompiledClip[];
+  cursor: ScheduleCursor;
+}
+
+export interface CompiledObject {
+  box: LatticeBox;
+  basePosition: Vector3;
+  baseQuaternion: Quaternion;
+  baseScale: Vector3;
+}
+
+/** Per-object accumulators of one evaluation, kept so a frame allocates nothing. */
+export interface PoseScratch {
+  /** paper §4.2.2 Is Rotate To Path: the rotation aligning the object's axis to the path. */
+  align: Quaternion[];
+  /** Rotate clips, composed in track order, applied in the object's own frame. */
+  spin: Quaternion[];
+}
+
+export interface CompiledScene {
+  objects: CompiledObject[];
+  tracks: CompiledTrack[];
+  poses: Pose[];
+  scratch: PoseScratch;
+}
+
+export function modelBox(model: string): LatticeBox {
+  const entry = (modelCatalog as Record<string, { min: number[]; max: number[] } | undefined>)[model];
+  if (!entry) throw new Error(`unknown model "${model}"`);
+  return { min: entry.min as unknown as LatticeBox['min'], max: entry.max as unknown as LatticeBox['max'] };
+}
+
+const DEG = Math.PI / 180;
+
+function clusterFor(doc: SceneDoc, track: Track): ResolvedCluster {
+  if (track.graphId === null) return presetCluster(track.stylization);
+  const graph = doc.graphs.find((g) => g.id === track.graphId);
+  const result = graph ? resolveCluster(graph, track.stylization) : null;
+  // restore rejects broken graphs, so this fallback only guards documents built in code.
+  return result?.ok ? result.cluster : presetCluster(track.stylization);
+}
+
+export function compileScene(doc: SceneDoc): CompiledScene {
+  const objectIndex = new Map(doc.objects.map((o, i) => [o.id, i]));
+  const groups = new Map(doc.groups.map((g) => [g.id, g.members]));
+  const bakedPaths = new Map<string, BakedPath>();
+  const pathFor = (id: string) => {
+    let baked = bakedPaths.get(id);
+    const source = doc.paths.find((p) => p.id === id);
+    if (!baked && source) bakedPaths.set(id, (baked = bakePath(source)));
+    return baked ?? null;
+  };
+
+  const objects = doc.objects.map((o) => ({
+    box: modelBox(o.model),
+    basePosition: new Vector3(...o.position),
+    baseQuaternion: new Quaternion().setFromEuler(new Euler(o.rotation[0] * DEG, o.rotation[1] * DEG, o.rotation[2] * DEG, 'XYZ')),
+    baseScale: new Vector3(...o.scale),
+  }));
+
+  const tracks: CompiledTrack[] = [];
+  for (const track of doc.tracks) {
+    if (track.muted || track.clips.length === 0) continue;
+    const memberIds = track.target.kind === 'object' ? [track.target.id] : (groups.get(track.target.id) ?? []);
+    const targets = Int32Array.from(memberIds.map((id) => objectIndex.get(id) ?? -1).filter((i) => i >= 0));
+    if (targets.length === 0) continue;
+    const cluster = clusterFor(doc, track);
+    const clips = [...track.clips]
+      .sort((a, b) => a.start - b.start)
+      .map((clip): CompiledClip => ({
+        start: clip.start,
+        duration: clip.duration,
+        reverse: clip.direction === 'reverse',
+        curve: packCurve(cluster.custom ? cluster.curve : easedCurvePoints(cluster.curve, clip.easing)),
+        params: clip.params,
+        path: cluster.action === 'motionPath' ? pathFor((clip.params as MotionPathParams).pathId) : null,
+      }));
+    tracks.push({ action: cluster.action, targets, clips, cursor: { index: 0 } });
+  }
+
+  const poses = doc.objects.map((o) => ({
+    objectId: o.id,
+    position: new Vector3(),
+    quaternion: new Quaternion(),
+    scale: new Vector3(1, 1, 1),
+    lattice: new Float32Array(LATTICE_FLOATS),
+    trail: { direction: new Vector3(), length: 0 },
+  }));
+  const scratch = { align: doc.objects.map(() => new Quaternion()), spin: doc.objects.map(() => new Quaternion()) };
+  return { objects, tracks, poses, scratch };
+}

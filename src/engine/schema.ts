@@ -1,0 +1,183 @@
+// The scene document: one plain-JSON value that holds everything a user authors.
+// These zod schemas are both the TypeScript types and the validator used by io/restore.
+import { z } from 'zod';
+import modelCatalog from './model-catalog.json';
+
+export const SCENE_FORMAT = 'sway-scene';
+export const SCENE_VERSION = 1;
+
+/** Hard limits that keep a hostile document from exhausting memory or the frame budget. */
+export const LIMITS = {
+  objects: 500,
+  groups: 200,
+  paths: 500,
+  pathPoints: 2000,
+  graphs: 500,
+  graphNodes: 64,
+  tracks: 2000,
+  clipsPerTrack: 2000,
+  curvePoints: 64,
+  nameLength: 120,
+  durationSeconds: 3600,
+} as const;
+
+export const MODEL_NAMES = Object.keys(modelCatalog) as [string, ...string[]];
+
+const finite = z.number();
+const vec3 = z.tuple([finite, finite, finite]);
+const id = z.string().min(1).max(64);
+const name = z.string().max(LIMITS.nameLength);
+const color = z.string().regex(/^#[0-9a-fA-F]{6}$/, 'expected a colour like "#ff8800"');
+
+export const AXES = ['+X', '-X', '+Y', '-Y', '+Z', '-Z'] as const;
+export const CENTERS = ['topCenter', 'center', 'bottomCenter', 'freeform'] as const;
+export const EASINGS = ['slowInSlowOut', 'slowIn', 'slowOut', 'none'] as const;
+export const DIRECTIONS = ['forward', 'reverse'] as const;
+export const STYLIZATIONS = ['motionPath', 'scale', 'rotate', 'bend'] as const;
+/** paper §5.1.3: the Action node types (the mesh manipulations beyond Bend arrive with their presets). */
+export const ACTIONS = ['motionPath', 'scale', 'rotate', 'bend'] as const;
+
+export type Vec3 = z.infer<typeof vec3>;
+export type Axis = (typeof AXES)[number];
+export type Center = (typeof CENTERS)[number];
+export type EasingMode = (typeof EASINGS)[number];
+export type Stylization = (typeof STYLIZATIONS)[number];
+export type ActionType = (typeof ACTIONS)[number];
+
+/** paper §4.2.1 and §4.2.3: parameters every clip has. */
+export const easingSchema = z.object({
+  mode: z.enum(EASINGS).default('slowInSlowOut'),
+  startSpeed: z.number().min(0).max(10).default(1),
+  endSpeed: z.number().min(0).max(10).default(1),
+});
+
+export const motionPathParams = z.object({
+  pathId: id,
+  pathOffset: vec3.default([0, 0, 0]),
+  rotateToPath: z.boolean().default(false),
+  alignAxis: z.enum(AXES).default('+X'),
+});
+export const scaleParams = z.object({
+  startScale: z.tuple([z.number().min(0.01).max(100), z.number().min(0.01).max(100), z.number().min(0.01).max(100)]).default([1, 1, 1]),
+  endScale: z.tuple([z.number().min(0.01).max(100), z.number().min(0.01).max(100), z.number().min(0.01).max(100)]).default([1.5, 1.5, 1.5]),
+  scaleCenter: z.enum(CENTERS).default('center'),
+  /** Object-space point used when scaleCenter is freeform. */
+  scaleCenterPoint: vec3.default([0, 0, 0]),
+});
+export const rotateParams = z.object({
+  startRotation: z.tuple([z.number().min(-3600).max(3600), z.number().min(-3600).max(3600), z.number().min(-3600).max(3600)]).default([0, 0, 0]),
+  endRotation: z.tuple([z.number().min(-3600).max(3600), z.number().min(-3600).max(3600), z.number().min(-3600).max(3600)]).default([0, 360, 0]),
+});
+export const bendParams = z.object({
+  bendCenter: z.enum(CENTERS).default('bottomCenter'),
+  bendCenterPoint: vec3.default([0, 0, 0]),
+  bendDirection: z.enum([...AXES, 'freeform']).default('+X'),
+  bendDirectionVector: vec3.default([1, 0, 0]),
+  bendFactor: z.number().min(-10).max(10).default(0.5),
+});
+
+export const PARAM_SCHEMAS = {
+  motionPath: motionPathParams,
+  scale: scaleParams,
+  rotate: rotateParams,
+  bend: bendParams,
+} as const;
+
+export type MotionPathParams = z.infer<typeof motionPathParams>;
+export type ScaleParams = z.infer<typeof scaleParams>;
+export type RotateParams = z.infer<typeof rotateParams>;
+export type BendParams = z.infer<typeof bendParams>;
+export type ClipParams = MotionPathParams | ScaleParams | RotateParams | BendParams;
+export type Easing = z.infer<typeof easingSchema>;
+
+export const clipSchema = z.object({
+  id,
+  start: z.number().min(0).max(LIMITS.durationSeconds),
+  duration: z.number().positive().max(LIMITS.durationSeconds),
+  direction: z.enum(DIRECTIONS).default('forward'),
+  easing: easingSchema.default({ mode: 'slowInSlowOut', startSpeed: 1, endSpeed: 1 }),
+  // Validated against the track's stylization by io/restore, which knows the parent.
+  params: z.record(z.string(), z.unknown()).default({}),
+});
+export type Clip<P extends ClipParams = ClipParams> = Omit<z.infer<typeof clipSchema>, 'params'> & { params: P };
+
+export const trackSchema = z.object({
+  id,
+  target: z.object({ kind: z.enum(['object', 'group']), id }),
+  stylization: z.enum(STYLIZATIONS),
+  /** The node graph whose cluster runs this track's clips; null means the preset's own cluster. */
+  graphId: id.nullable().default(null),
+  muted: z.boolean().default(false),
+  clips: z.array(clipSchema).max(LIMITS.clipsPerTrack),
+});
+export type Track = Omit<z.infer<typeof trackSchema>, 'clips'> & { clips: Clip[] };
+
+export const objectSchema = z.object({
+  id,
+  name,
+  model: z.enum(MODEL_NAMES),
+  position: vec3.default([0, 0, 0]),
+  /** Euler angles in degrees, XYZ order. */
+  rotation: vec3.default([0, 0, 0]),
+  scale: z.tuple([z.number().positive().max(1000), z.number().positive().max(1000), z.number().positive().max(1000)]).default([1, 1, 1]),
+  color: color.default('#ffffff'),
+});
+export type SceneObject = z.infer<typeof objectSchema>;
+
+export const groupSchema = z.object({ id, name, members: z.array(id).max(LIMITS.objects) });
+export type Group = z.infer<typeof groupSchema>;
+
+export const pathSchema = z.object({
+  id,
+  name,
+  points: z.array(vec3).min(2).max(LIMITS.pathPoints),
+  /** paper §4.1: 0 makes straight segments between vertices. */
+  smoothness: z.number().min(0).max(1).default(0.5),
+  closed: z.boolean().default(false),
+});
+export type MotionPath = z.infer<typeof pathSchema>;
+
+/** paper §5.1.1: a point of the Bézier/Hermite animation curve, with Unity AnimationCurve tangent semantics. */
+export const curvePointSchema = z.object({
+  time: z.number().min(0).max(1),
+  value: z.number().min(-1000).max(1000),
+  inTangent: z.number().min(-1e4).max(1e4).default(0),
+  outTangent: z.number().min(-1e4).max(1e4).default(0),
+});
+export type CurvePoint = z.infer<typeof curvePointSchema>;
+
+const nodePosition = z.object({ x: finite, y: finite }).default({ x: 0, y: 0 });
+export const graphNodeSchema = z.discriminatedUnion('kind', [
+  z.object({ id, kind: z.literal('animation'), position: nodePosition, curve: z.array(curvePointSchema).min(2).max(LIMITS.curvePoints) }),
+  z.object({ id, kind: z.literal('action'), position: nodePosition, action: z.enum(ACTIONS) }),
+  z.object({ id, kind: z.literal('effect'), position: nodePosition, stylization: z.enum([...STYLIZATIONS, 'custom']) }),
+]);
+export type GraphNode = z.infer<typeof graphNodeSchema>;
+
+export const graphSchema = z.object({
+  id,
+  name,
+  nodes: z.array(graphNodeSchema).max(LIMITS.graphNodes),
+  edges: z.array(z.object({ id, source: id, target: id })).max(LIMITS.graphNodes * 4),
+});
+export type NodeGraph = z.infer<typeof graphSchema>;
+
+export const settingsSchema = z.object({
+  fps: z.number().int().min(1).max(240).default(30),
+  duration: z.number().positive().max(LIMITS.durationSeconds).default(4),
+});
+
+export const sceneSchema = z.object({
+  format: z.literal(SCENE_FORMAT),
+  version: z.literal(SCENE_VERSION),
+  name: name.default('Untitled'),
+  settings: settingsSchema.default({ fps: 30, duration: 4 }),
+  objects: z.array(objectSchema).max(LIMITS.objects),
+  groups: z.array(groupSchema).max(LIMITS.groups).default([]),
+  paths: z.array(pathSchema).max(LIMITS.paths).default([]),
+  graphs: z.array(graphSchema).max(LIMITS.graphs).default([]),
+  tracks: z.array(trackSchema).max(LIMITS.tracks).default([]),
+});
+
+export type SceneSettings = z.infer<typeof settingsSchema>;
+export type SceneDoc = Omit<z.infer<typeof sceneSchema>, 'tracks'> & { tracks: Track[] };

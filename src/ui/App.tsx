@@ -1,0 +1,48 @@
+import { useEffect } from 'react';
+import { useScene } from '../store/scene-store';
+import { LoadReport } from './panels/LoadReport';
+import { Outliner } from './panels/Outliner';
+import { openSceneFile, TopBar } from './panels/TopBar';
+import { Transport } from './panels/Transport';
+import { Viewport } from './viewport/Viewport';
+
+export function App() {
+  useEffect(() => {
+    const onKey = (event: KeyboardEvent) => {
+      if (!(event.ctrlKey || event.metaKey) || (event.target as HTMLElement | null)?.closest('input[type="text"], textarea')) return;
+      const key = event.key.toLowerCase();
+      if (key === 'z' && !event.shiftKey) useScene.getState().undo();
+      else if ((key === 'z' && event.shiftKey) || key === 'y') useScene.getState().redo();
+      else return;
+      event.preventDefault();
+    };
+    // A scene file dropped anywhere on the window opens it.
+    const onDragOver = (event: DragEvent) => event.preventDefault();
+    const onDrop = (event: DragEvent) => {
+      const file = event.dataTransfer?.files[0];
+      if (!file) return;
+      event.preventDefault();
+      void openSceneFile(file);
+    };
+    window.addEventListener('keydown', onKey);
+    window.addEventListener('dragover', onDragOver);
+    window.addEventListener('drop', onDrop);
+    return () => {
+      window.removeEventListener('keydown', onKey);
+      window.removeEventListener('dragover', onDragOver);
+      window.removeEventListener('drop', onDrop);
+    };
+  }, []);
+
+  return (
+    <div className="app">
+      <TopBar />
+      <main className="workspace">
+        <Viewport />
+        <Outliner />
+      </main>
+      <Transport />
+      <LoadReport />
+    </div>
+  );
+}

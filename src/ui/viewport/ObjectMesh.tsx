@@ -1,0 +1,60 @@
+import { useLoader, type ThreeEvent } from '@react-three/fiber';
+import { useEffect, useMemo } from 'react';
+import type { Mesh } from 'three';
+import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { modelBox } from '../../engine/compile';
+import modelCatalog from '../../engine/model-catalog.json';
+import type { SceneObject } from '../../engine/schema';
+import { useScene } from '../../store/scene-store';
+import { createFfdMaterials } from './ffd-material';
+import type { MeshRegistry } from './mesh-registry';
+
+const CLICK_SLOP_PX = 4;
+
+export function modelUrl(model: string): string {
+  const file = (modelCatalog as Record<string, { file: string }>)[model]?.file ?? `models/${model}.glb`;
+  return `${import.meta.env.BASE_URL}${file}`;
+}
+
+interface Props {
+  object: SceneObject;
+  selected: boolean;
+  registry: MeshRegistry;
+}
+
+export function ObjectMesh({ object, selected, registry }: Props) {
+  const gltf = useLoader(GLTFLoader, modelUrl(object.model));
+  const geometry = useMemo(() => (gltf.scene.getObjectByName(object.model) as Mesh).geometry, [gltf, object.model]);
+  const materials = useMemo(() => createFfdMaterials(modelBox(object.model), object.color), [object.model]);
+  const isFloor = object.model === 'floor';
+
+  useEffect(() => {
+    materials.surface.color.set(object.color);
+  }, [materials, object.color]);
+  useEffect(() => {
+    materials.surface.emissive.set(selected ? '#2a3d66' : '#000000');
+  }, [materials, selected]);
+  useEffect(() => () => {
+    materials.surface.dispose();
+    materials.depth.dispose();
+  }, [materials]);
+
+  const onClick = (event: ThreeEvent<MouseEvent>) => {
+    if (event.delta > CLICK_SLOP_PX) return; // an orbit drag, not a click
+    event.stopPropagation();
+    useScene.getState().select(object.id);
+  };
+
+  return (
+    <mesh
+      name={object.name}
+      ref={(mesh) => registry.attach(object.id, mesh, materials.uniforms)}
+      geometry={geometry}
+      material={materials.surface}
+      customDepthMaterial={materials.depth}
+      castShadow={!isFloor}
+      receiveShadow
+      onClick={onClick}
+    />
+  );
+}

@@ -1,0 +1,25 @@
+import { useThree } from '@react-three/fiber';
+import { useEffect } from 'react';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+
+/** Orbit (left drag), pan (right drag) and zoom (wheel) around the scene's centre. */
+export function OrbitCamera() {
+  const camera = useThree((state) => state.camera);
+  const element = useThree((state) => state.gl.domElement);
+  const invalidate = useThree((state) => state.invalidate);
+  useEffect(() => {
+    const controls = new OrbitControls(camera, element);
+    controls.target.set(0, 1, 0);
+    controls.maxPolarAngle = Math.PI * 0.495;
+    controls.minDistance = 2;
+    controls.maxDistance = 40;
+    controls.update();
+    const onChange = () => invalidate();
+    controls.addEventListener('change', onChange);
+    return () => {
+      controls.removeEventListener('change', onChange);
+      controls.dispose();
+    };
+  }, [camera, element, invalidate]);
+  return null;
+}

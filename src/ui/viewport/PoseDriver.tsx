@@ -1,0 +1,37 @@
+// Drives the viewport from the playhead: each drawn frame evaluates the engine and writes the
+// poses into the meshes. Renders on demand: playhead or document changes request a frame, and
+// playback requests the next one, so an idle scene costs nothing.
+import { useFrame, useThree } from '@react-three/fiber';
+import { useEffect, useRef } from 'react';
+import { evaluate } from '../../engine/evaluate';
+import { advancePlayhead, usePlayback } from '../../store/playback';
+import { useScene } from '../../store/scene-store';
+import type { MeshRegistry } from './mesh-registry';
+
+const MAX_FRAME_STEP = 0.1;
+
+export function PoseDriver({ registry }: { registry: MeshRegistry }) {
+  const invalidate = useThree((state) => state.invalidate);
+  const wasPlaying = useRef(false);
+
+  useEffect(() => {
+    const stopPlayback = usePlayback.subscribe(() => invalidate());
+    const stopScene = useScene.subscribe(() => invalidate());
+    return () => {
+      stopPlayback();
+      stopScene();
+    };
+  }, [invalidate]);
+
+  useFrame((_, delta) => {
+    const { doc } = useScene.getState();
+    const { playing } = usePlayback.getState();
+    // The clock runs while idle; the first frame of playback must not jump by the idle time.
+    if (playing) advancePlayhead(wasPlaying.current ? Math.min(delta, MAX_FRAME_STEP) : 0, doc.settings.duration);
+    wasPlaying.current = playing;
+    registry.applyPoses(evaluate(doc, usePlayback.getState().time));
+    if (playing) invalidate();
+  }, -1);
+
+  return null;
+}

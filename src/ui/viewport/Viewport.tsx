@@ -1,0 +1,46 @@
+import { Canvas } from '@react-three/fiber';
+import { Suspense, useState } from 'react';
+import { useScene } from '../../store/scene-store';
+import { MeshRegistry } from './mesh-registry';
+import { ObjectMesh } from './ObjectMesh';
+import { OrbitCamera } from './OrbitCamera';
+import { PoseDriver } from './PoseDriver';
+
+export function Viewport() {
+  const objects = useScene((state) => state.doc.objects);
+  const selectedId = useScene((state) => state.selectedObjectId);
+  const [registry] = useState(() => new MeshRegistry());
+  return (
+    <div className="viewport" data-testid="viewport">
+      <Canvas
+        shadows="percentage"
+        frameloop="demand"
+        dpr={[1, 2]}
+        // preserveDrawingBuffer keeps the last frame readable (pixel checks, snapshots).
+        gl={{ preserveDrawingBuffer: true, antialias: true }}
+        camera={{ position: [0, 3.2, 10], fov: 42, near: 0.1, far: 200 }}
+        onPointerMissed={() => useScene.getState().select(null)}
+      >
+        <color attach="background" args={['#eef1f5']} />
+        <hemisphereLight args={['#ffffff', '#8d8a80', 1.1]} />
+        <directionalLight
+          position={[4, 8, 5]}
+          intensity={2.2}
+          castShadow
+          shadow-mapSize={[1024, 1024]}
+          shadow-camera-left={-8}
+          shadow-camera-right={8}
+          shadow-camera-top={8}
+          shadow-camera-bottom={-8}
+        />
+        <Suspense fallback={null}>
+          {objects.map((object) => (
+            <ObjectMesh key={object.id} object={object} selected={object.id === selectedId} registry={registry} />
+          ))}
+        </Suspense>
+        <PoseDriver registry={registry} />
+        <OrbitCamera />
+      </Canvas>
+    </div>
+  );
+}
