@@ -1,8 +1,9 @@
 // paper §5.1.3: the Action nodes. Each one turns a progress value (the Animation node's output)
 // and the clip's parameters into a change of one object's pose. All allocation-free.
 import { Euler, Quaternion, Vector3 } from 'three';
-import type { CompiledObject, Pose } from './compile';
-import { LATTICE_POINTS, restCoordinate, type LatticeBox } from './ffd';
+import type { Pose } from './compile';
+import { boxSize, LATTICE_POINTS, restCoordinate, type LatticeBox } from './ffd';
+import type { DirectionalRamp, SeparableRamp } from './lattice-accumulator';
 import { samplePath, type BakedPath } from './path';
 import type { Axis, BendParams, Center, MotionPathParams, RotateParams, ScaleParams, Vec3 } from './schema';
 
@@ -52,20 +53,22 @@ export function applyRotate(params: RotateParams, progress: number, spin: Quater
 
 /**
  * Scale (paper §5.1.3): each lattice point is translated by −Scale Center, scaled, and translated
- * back; the displacement (P − C)(s − 1) is added to the lattice.
+ * back, i.e. displaced by (P − C)(s − 1) with s interpolated from Start to End Scale. The x part
+ * of that depends only on the point's x index (and so on), so the ramp is 3 × 4 numbers.
  */
-export function applyScale(object: CompiledObject, params: ScaleParams, progress: number, lattice: Float32Array): void {
-  const { box } = object;
+export function prepareScale(box: LatticeBox, params: ScaleParams): SeparableRamp {
   centerPoint(box, params.scaleCenter, params.scaleCenterPoint, center);
-  const a = params.startScale, b = params.endScale;
-  const sx = a[0] + (b[0] - a[0]) * progress - 1;
-  const sy = a[1] + (b[1] - a[1]) * progress - 1;
-  const sz = a[2] + (b[2] - a[2]) * progress - 1;
-  for (let p = 0; p < LATTICE_POINTS; p++) {
-    lattice[3 * p] = lattice[3 * p]! + (restCoordinate(box, p, 0) - center.x) * sx;
-    lattice[3 * p + 1] = lattice[3 * p + 1]! + (restCoordinate(box, p, 1) - center.y) * sy;
-    lattice[3 * p + 2] = lattice[3 * p + 2]! + (restCoordinate(box, p, 2) - center.z) * sz;
+  const base = new Float32Array(12);
+  const delta = new Float32Array(12);
+  const c = [center.x, center.y, center.z];
+  for (let a = 0; a < 3; a++) {
+    for (let q = 0; q < 4; q++) {
+      const arm = box.min[a]! + (q / 3) * boxSize(box, a) - c[a]!;
+      base[4 * a + q] = arm * (params.startScale[a]! - 1);
+      delta[4 * a + q] = arm * (params.endScale[a]! - params.startScale[a]!);
+    }
   }
+  return { base, delta };
 }
 
 /**
@@ -73,23 +76,20 @@ export function applyScale(object: CompiledObject, params: ScaleParams, progress
  * point moves by V_B · D_i · Bend Factor, D_i being its distance from the line of V_B. The amount
  * grows with progress, so a bend clip bends from rest to the full Bend Factor.
  */
-export function applyBend(object: CompiledObject, params: BendParams, progress: number, lattice: Float32Array): void {
-  const { box } = object;
+export function prepareBend(box: LatticeBox, params: BendParams): DirectionalRamp {
+  const amounts = new Float32Array(LATTICE_POINTS);
   centerPoint(box, params.bendCenter, params.bendCenterPoint, center);
   if (params.bendDirection === 'freeform') direction.fromArray(params.bendDirectionVector);
   else axisVector(params.bendDirection, direction);
-  if (direction.lengthSq() === 0) return;
+  if (direction.lengthSq() === 0) return { x: 0, y: 0, z: 0, axis: -1, amounts };
   direction.normalize();
-  const amount = params.bendFactor * progress;
+  const axis = direction.y === 0 && direction.z === 0 ? 0 : direction.x === 0 && direction.z === 0 ? 1 : direction.x === 0 && direction.y === 0 ? 2 : -1;
   for (let p = 0; p < LATTICE_POINTS; p++) {
     const vx = restCoordinate(box, p, 0) - center.x;
     const vy = restCoordinate(box, p, 1) - center.y;
     const vz = restCoordinate(box, p, 2) - center.z;
     const along = vx * direction.x + vy * direction.y + vz * direction.z;
-    const distance = Math.hypot(vx - along * direction.x, vy - along * direction.y, vz - along * direction.z);
-    const shift = distance * amount;
-    lattice[3 * p] = lattice[3 * p]! + direction.x * shift;
-    lattice[3 * p + 1] = lattice[3 * p + 1]! + direction.y * shift;
-    lattice[3 * p + 2] = lattice[3 * p + 2]! + direction.z * shift;
+    amounts[p] = Math.hypot(vx - along * direction.x, vy - along * direction.y, vz - along * direction.z) * params.bendFactor;
   }
+  return { x: direction.x, y: direction.y, z: direction.z, axis, amounts };
 }

@@ -7,8 +7,10 @@ import { easedCurvePoints, packCurve, type PackedCurve } from './curve';
 import { LATTICE_FLOATS, type LatticeBox } from './ffd';
 import modelCatalog from './model-catalog.json';
 import { bakePath, type BakedPath } from './path';
+import { prepareBend, prepareScale } from './actions';
+import { LatticeAccumulator, type DirectionalRamp, type SeparableRamp } from './lattice-accumulator';
 import type { ScheduleCursor, ClipTiming } from './schedule';
-import type { ActionType, Clip, MotionPathParams, SceneDoc, Track } from './schema';
+import type { ActionType, BendParams, Clip, MotionPathParams, ScaleParams, SceneDoc, Track } from './schema';
 
 export interface Pose {
   objectId: string;
@@ -26,6 +28,9 @@ export interface CompiledClip extends ClipTiming {
   params: Clip['params'];
   /** Baked path of a motion path clip. */
   path: BakedPath | null;
+  /** Lattice displacement ramps of a scale or bend clip, one per target (in track.targets order). */
+  separable: SeparableRamp[] | null;
+  directional: DirectionalRamp[] | null;
 }
 
 export interface CompiledTrack {
@@ -48,6 +53,7 @@ export interface PoseScratch {
   align: Quaternion[];
   /** Rotate clips, composed in track order, applied in the object's own frame. */
   spin: Quaternion[];
+  lattice: LatticeAccumulator[];
 }
 
 export interface CompiledScene {
@@ -72,6 +78,7 @@ function clusterFor(doc: SceneDoc, track: Track): ResolvedCluster {
   // restore rejects broken graphs, so this fallback only guards documents built in code.
   return result?.ok ? result.cluster : presetCluster(track.stylization);
 }
+
 
 export function compileScene(doc: SceneDoc): CompiledScene {
   const objectIndex = new Map(doc.objects.map((o, i) => [o.id, i]));
@@ -107,6 +114,8 @@ export function compileScene(doc: SceneDoc): CompiledScene {
         curve: packCurve(cluster.custom ? cluster.curve : easedCurvePoints(cluster.curve, clip.easing)),
         params: clip.params,
         path: cluster.action === 'motionPath' ? pathFor((clip.params as MotionPathParams).pathId) : null,
+        separable: cluster.action === 'scale' ? Array.from(targets, (o) => prepareScale(objects[o]!.box, clip.params as ScaleParams)) : null,
+        directional: cluster.action === 'bend' ? Array.from(targets, (o) => prepareBend(objects[o]!.box, clip.params as BendParams)) : null,
       }));
     tracks.push({ action: cluster.action, targets, clips, cursor: { index: 0 } });
   }
@@ -119,6 +128,16 @@ export function compileScene(doc: SceneDoc): CompiledScene {
     lattice: new Float32Array(LATTICE_FLOATS),
     trail: { direction: new Vector3(), length: 0 },
   }));
-  const scratch = { align: doc.objects.map(() => new Quaternion()), spin: doc.objects.map(() => new Quaternion()) };
+  const scaleTracks = new Int32Array(doc.objects.length);
+  const bendTracks = new Int32Array(doc.objects.length);
+  for (const track of tracks) {
+    const counts = track.action === 'scale' ? scaleTracks : track.action === 'bend' ? bendTracks : null;
+    if (counts) for (const o of track.targets) counts[o]!++;
+  }
+  const scratch = {
+    align: doc.objects.map(() => new Quaternion()),
+    spin: doc.objects.map(() => new Quaternion()),
+    lattice: doc.objects.map((_, o) => new LatticeAccumulator(scaleTracks[o]!, bendTracks[o]!)),
+  };
   return { objects, tracks, poses, scratch };
 }

@@ -1,11 +1,11 @@
 // evaluate(doc, t): every object's pose at time t. Pure and deterministic: the same document and
 // time give the same poses. The returned poses are reused buffers, valid until the next call for
 // the same document; the per-frame loop allocates nothing.
-import { applyBend, applyMotionPath, applyRotate, applyScale } from './actions';
+import { applyMotionPath, applyRotate } from './actions';
 import { compileScene, type CompiledScene, type Pose } from './compile';
 import { evaluateCurve } from './curve';
 import { sampleSchedule, type ScheduleSample } from './schedule';
-import type { BendParams, MotionPathParams, RotateParams, ScaleParams, SceneDoc } from './schema';
+import type { MotionPathParams, RotateParams, SceneDoc } from './schema';
 
 const compiled = new WeakMap<SceneDoc, CompiledScene>();
 const sample: ScheduleSample = { clip: 0, local: 0 };
@@ -24,7 +24,6 @@ export function evaluate(doc: SceneDoc, t: number): readonly Pose[] {
     const object = objects[o]!;
     pose.position.copy(object.basePosition);
     pose.scale.copy(object.baseScale);
-    pose.lattice.fill(0);
     pose.trail.direction.set(0, 0, 0);
     pose.trail.length = 0;
     scratch.align[o]!.identity();
@@ -46,16 +45,17 @@ export function evaluate(doc: SceneDoc, t: number): readonly Pose[] {
           applyRotate(clip.params as RotateParams, progress, scratch.spin[o]!);
           break;
         case 'scale':
-          applyScale(objects[o]!, clip.params as ScaleParams, progress, pose.lattice);
+          scratch.lattice[o]!.addSeparable(clip.separable![n]!, progress);
           break;
         case 'bend':
-          applyBend(objects[o]!, clip.params as BendParams, progress, pose.lattice);
+          scratch.lattice[o]!.addDirectional(clip.directional![n]!, progress);
           break;
       }
     }
   }
   for (let o = 0; o < poses.length; o++) {
     // world rotation = path alignment · base rotation · rotate clips (in the object's own frame)
+    scratch.lattice[o]!.write(poses[o]!.lattice);
     poses[o]!.quaternion.copy(scratch.align[o]!).multiply(objects[o]!.baseQuaternion).multiply(scratch.spin[o]!);
   }
   return poses;

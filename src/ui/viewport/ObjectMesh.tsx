@@ -32,7 +32,7 @@ export function ObjectMesh({ object, selected, registry }: Props) {
     materials.surface.color.set(object.color);
   }, [materials, object.color]);
   useEffect(() => {
-    materials.surface.emissive.set(selected ? '#2a3d66' : '#000000');
+    materials.surface.emissive.set(selected ? '#0f1d3a' : '#000000');
   }, [materials, selected]);
   useEffect(() => () => {
     materials.surface.dispose();

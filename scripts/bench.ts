@@ -1,0 +1,92 @@
+// npm run bench: one line per figure, `name: median ms (min …, max …)`, per frame.
+// Built for Node by Vite (see package.json) so it runs the same TypeScript modules as the app.
+import { AnimationClip, AnimationMixer, Object3D, QuaternionKeyframeTrack, VectorKeyframeTrack } from 'three';
+import { evaluate } from '../src/engine/evaluate';
+import { deformPositions, LATTICE_FLOATS, type LatticeBox } from '../src/engine/ffd';
+import type { SceneDoc } from '../src/engine/schema';
+import { loadDemoScene } from '../src/io/demo';
+import { parseScene } from '../src/io/restore';
+import { stressSceneInput } from '../tests/fixtures/stress-scene';
+
+interface Figure { median: number; min: number; max: number }
+
+/** Times `frame(i)` in batches; each sample is one batch's time divided by its size. */
+function measure(frame: (i: number) => void, batch = 50, samples = 60, warmup = 200): Figure {
+  for (let i = 0; i < warmup; i++) frame(i);
+  const perFrame: number[] = [];
+  let i = 0;
+  for (let s = 0; s < samples; s++) {
+    const start = performance.now();
+    for (let b = 0; b < batch; b++) frame(i++);
+    perFrame.push((performance.now() - start) / batch);
+  }
+  perFrame.sort((a, b) => a - b);
+  return { median: perFrame[Math.floor(samples / 2)]!, min: perFrame[0]!, max: perFrame[samples - 1]! };
+}
+
+function report(name: string, figure: Figure): void {
+  const f = (ms: number) => ms.toFixed(4);
+  console.log(`${name}: ${f(figure.median)} ms (min ${f(figure.min)}, max ${f(figure.max)})`);
+}
+
+/** The keyframe playback a user would otherwise build: the scene's transforms baked at its fps. */
+function bakeToMixer(doc: SceneDoc): AnimationMixer {
+  const root = new Object3D();
+  const { fps, duration } = doc.settings;
+  const frames = Math.round(duration * fps) + 1;
+  const times = Float32Array.from({ length: frames }, (_, f) => f / fps);
+  const positions = doc.objects.map(() => new Float32Array(frames * 3));
+  const quaternions = doc.objects.map(() => new Float32Array(frames * 4));
+  const scales = doc.objects.map(() => new Float32Array(frames * 3));
+  for (let f = 0; f < frames; f++) {
+    evaluate(doc, times[f]!).forEach((pose, o) => {
+      pose.position.toArray(positions[o]!, f * 3);
+      pose.quaternion.toArray(quaternions[o]!, f * 4);
+      pose.scale.toArray(scales[o]!, f * 3);
+    });
+  }
+  const tracks = doc.objects.flatMap((object, o) => {
+    const node = new Object3D();
+    node.name = object.id;
+    root.add(node);
+    return [
+      new VectorKeyframeTrack(`${object.id}.position`, times, positions[o]!),
+      new QuaternionKeyframeTrack(`${object.id}.quaternion`, times, quaternions[o]!),
+      new VectorKeyframeTrack(`${object.id}.scale`, times, scales[o]!),
+    ];
+  });
+  const mixer = new AnimationMixer(root);
+  mixer.clipAction(new AnimationClip('baked', duration, tracks)).play();
+  return mixer;
+}
+
+function mulberry32(seed: number) {
+  return () => {
+    seed = (seed + 0x6d2b79f5) | 0;
+    let t = Math.imul(seed ^ (seed >>> 15), 1 | seed);
+    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+const demo = loadDemoScene();
+const stressResult = parseScene(stressSceneInput());
+if (!stressResult.ok) throw new Error(stressResult.errors.join('\n'));
+const stress = stressResult.doc;
+const clipCount = stress.tracks.reduce((n, t) => n + t.clips.length, 0);
+console.log(`# stress scene: ${stress.objects.length} objects, ${stress.tracks.length} tracks, ${clipCount} clips; times are per frame at 30 fps playback`);
+
+const frameTime = (doc: SceneDoc) => (i: number) => ((i / doc.settings.fps) % doc.settings.duration);
+const demoTime = frameTime(demo);
+report('evaluate demo', measure((i) => evaluate(demo, demoTime(i))));
+const stressTime = frameTime(stress);
+report('evaluate stress', measure((i) => evaluate(stress, stressTime(i))));
+const mixer = bakeToMixer(stress);
+report('mixer stress', measure(() => mixer.update(1 / stress.settings.fps)));
+
+const random = mulberry32(10_000);
+const box: LatticeBox = { min: [-0.5, -0.5, -0.5], max: [0.5, 0.5, 0.5] };
+const offsets = Float32Array.from({ length: LATTICE_FLOATS }, () => (random() - 0.5) * 0.2);
+const vertices = Float32Array.from({ length: 30_000 }, () => random() - 0.5);
+const deformed = new Float32Array(vertices.length);
+report('ffd cpu 10k vertices', measure(() => deformPositions(box, offsets, vertices, deformed), 2, 40, 10));

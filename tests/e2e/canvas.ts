@@ -1,0 +1,80 @@
+// Reads what the viewport drew: the WebGL canvas is copied into a 2D canvas (the renderer keeps
+// its drawing buffer) and pixels of a colour class are counted and located.
+import type { Page } from '@playwright/test';
+
+export type ColourClass = 'red' | 'blue';
+
+export interface Blob2D {
+  count: number;
+  /** Centroid in CSS pixels relative to the canvas' top-left corner. */
+  x: number;
+  y: number;
+  minY: number;
+  maxY: number;
+}
+
+export async function nextFrames(page: Page, frames = 2): Promise<void> {
+  await page.evaluate(
+    (n) => new Promise<void>((resolve) => {
+      const step = (left: number) => (left === 0 ? resolve() : requestAnimationFrame(() => step(left - 1)));
+      step(n);
+    }),
+    frames,
+  );
+}
+
+export async function findColour(page: Page, colour: ColourClass): Promise<Blob2D> {
+  return page.evaluate((wanted) => {
+    const canvas = document.querySelector('.viewport canvas') as HTMLCanvasElement;
+    const copy = document.createElement('canvas');
+    copy.width = canvas.width;
+    copy.height = canvas.height;
+    const context = copy.getContext('2d')!;
+    context.drawImage(canvas, 0, 0);
+    const { data } = context.getImageData(0, 0, copy.width, copy.height);
+    let count = 0, sx = 0, sy = 0, minY = Infinity, maxY = -Infinity;
+    for (let y = 0; y < copy.height; y++) {
+      for (let x = 0; x < copy.width; x++) {
+        const i = 4 * (y * copy.width + x);
+        const r = data[i]!, g = data[i + 1]!, b = data[i + 2]!;
+        const match = wanted === 'red' ? r > 110 && r > 2 * g && r > 2 * b : b > 110 && b > r + 50 && b > g + 20;
+        if (!match) continue;
+        count++; sx += x; sy += y;
+        if (y < minY) minY = y;
+        if (y > maxY) maxY = y;
+      }
+    }
+    const scale = canvas.width / canvas.clientWidth;
+    return { count, x: sx / count / scale, y: sy / count / scale, minY: minY / scale, maxY: maxY / scale };
+  }, colour);
+}
+
+/** Opens the app and waits until the models are loaded and the ball is on screen. */
+export async function openApp(page: Page, path = '/'): Promise<void> {
+  await page.goto(path);
+  await page.waitForFunction(() => document.querySelector('.viewport canvas') !== null);
+  await waitForColour(page, 'red');
+}
+
+export async function waitForColour(page: Page, colour: ColourClass, minimum = 200): Promise<Blob2D> {
+  const deadline = Date.now() + 20_000;
+  for (;;) {
+    await nextFrames(page);
+    const blob = await findColour(page, colour);
+    if (blob.count >= minimum) return blob;
+    if (Date.now() > deadline) throw new Error(`no ${colour} object appeared on the canvas (${blob.count} pixels)`);
+    await page.waitForTimeout(200);
+  }
+}
+
+export async function setTime(page: Page, seconds: number): Promise<void> {
+  await page.getByRole('slider', { name: 'Time' }).fill(String(seconds));
+  await nextFrames(page, 3);
+}
+
+/** Opens a scene file through the Open… button and the file chooser, as a person does. */
+export async function openFile(page: Page, name: string, contents: string): Promise<void> {
+  const chooser = page.waitForEvent('filechooser');
+  await page.getByRole('button', { name: 'Open…' }).click();
+  await (await chooser).setFiles({ name, mimeType: 'application/json', buffer: Buffer.from(contents) });
+}

@@ -1,0 +1,41 @@
+import { expect, test } from '@playwright/test';
+import { findColour, openApp, openFile, setTime } from './canvas';
+import demo from '../../src/io/demo-scene.json' with { type: 'json' };
+
+test('a malformed file shows what is wrong, by path, and leaves the scene untouched', async ({ page }) => {
+  await openApp(page);
+  await setTime(page, 1);
+  const before = await findColour(page, 'red');
+
+  const broken = structuredClone(demo) as Record<string, any>;
+  broken.name = 'Broken';
+  broken.tracks[0].clips[0].duration = -3;
+  await openFile(page, 'broken.json', JSON.stringify(broken));
+  const alert = page.getByRole('alert');
+  await expect(alert).toContainText('Could not open “broken.json”. Your scene was not changed.');
+  await expect(alert).toContainText('tracks[0].clips[0].duration: expected a positive number, got -3');
+
+  await expect(page.getByText('Bouncing ball')).toBeVisible();
+  const after = await findColour(page, 'red');
+  expect(Math.abs(after.x - before.x)).toBeLessThan(2);
+
+  await openFile(page, 'notes.json', '{"format": "sway-scene", "version": 1, "objects": [ oops');
+  await expect(page.getByRole('alert')).toContainText('is not valid JSON');
+  await page.getByRole('button', { name: 'Dismiss' }).click();
+  await expect(page.getByRole('alert')).toHaveCount(0);
+});
+
+test('a valid file replaces the scene, and undo brings the old one back', async ({ page }) => {
+  await openApp(page);
+  const moved = structuredClone(demo) as Record<string, any>;
+  moved.name = 'Ball only';
+  moved.objects = moved.objects.filter((o: { id: string }) => o.id !== 'fish');
+  moved.tracks = moved.tracks.filter((t: { target: { id: string } }) => t.target.id !== 'fish');
+  await openFile(page, 'ball-only.json', JSON.stringify(moved));
+  await expect(page.getByText('Ball only')).toBeVisible();
+  await expect(page.getByRole('button', { name: /Fish/ })).toHaveCount(0);
+
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(page.getByText('Bouncing ball')).toBeVisible();
+  await expect(page.getByRole('button', { name: /Fish/ })).toHaveCount(1);
+});
