@@ -23,8 +23,11 @@ export const LIMITS = {
 
 export const MODEL_NAMES = Object.keys(modelCatalog) as [string, ...string[]];
 
+/** Scene coordinates: finite and bounded, so splines and lattices stay finite too. */
+export const MAX_COORDINATE = 1e5;
 const finite = z.number();
-const vec3 = z.tuple([finite, finite, finite]);
+const coordinate = z.number().min(-MAX_COORDINATE).max(MAX_COORDINATE);
+const vec3 = z.tuple([coordinate, coordinate, coordinate]);
 const id = z.string().min(1).max(64);
 const name = z.string().max(LIMITS.nameLength);
 const color = z.string().regex(/^#[0-9a-fA-F]{6}$/, 'expected a colour like "#ff8800"');

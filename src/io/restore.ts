@@ -2,7 +2,6 @@
 // files, pastes and share links all come through parseScene. It never throws. It returns either
 // a valid SceneDoc (with warnings for what it repaired) or the list of what was wrong, by JSON path.
 import {
-  LIMITS,
   PARAM_SCHEMAS,
   SCENE_FORMAT,
   sceneSchema,
@@ -55,9 +54,7 @@ function parseUnsafe(input: unknown): ParseResult {
   const migrated = migrate(rawDoc);
   if (!migrated.ok) return fail([migrated.error]);
 
-  const sizeErrors = checkSizes(migrated.doc);
-  if (sizeErrors.length) return fail(sizeErrors);
-
+  // zod checks a list's length limit before it reads the elements, so huge lists fail fast.
   const parsed = sceneSchema.safeParse(migrated.doc, { reportInput: true });
   if (!parsed.success) return fail(parsed.error.issues.map((issue) => formatIssue(issue)));
 
@@ -65,7 +62,8 @@ function parseUnsafe(input: unknown): ParseResult {
   const errors: string[] = [];
   const doc = parsed.data as SceneDoc;
   repairDuplicateIds(doc, warnings);
-  doc.tracks = doc.tracks.map((track, index) => restoreTrack(track, index, errors, warnings));
+  const pathIds = new Set(doc.paths.map((p) => p.id));
+  doc.tracks = doc.tracks.map((track, index) => restoreTrack(track, index, pathIds, errors, warnings));
   checkReferences(doc, errors, warnings);
   return errors.length ? fail(errors) : { ok: true, doc, warnings };
 }
@@ -74,28 +72,6 @@ function fail(errors: string[]): ParseResult {
   const shown = errors.slice(0, MAX_ERRORS);
   if (errors.length > MAX_ERRORS) shown.push(`… and ${errors.length - MAX_ERRORS} more problems`);
   return { ok: false, errors: shown };
-}
-
-/** Rejects oversized lists before the schema walks every element of them. */
-function checkSizes(doc: RawDoc): string[] {
-  const errors: string[] = [];
-  const check = (value: unknown, limit: number, path: JsonPath) => {
-    if (Array.isArray(value) && value.length > limit) {
-      errors.push(`${formatPath(path)}: expected at most ${limit} items, got ${value.length}`);
-      return false;
-    }
-    return Array.isArray(value);
-  };
-  check(doc.objects, LIMITS.objects, ['objects']);
-  check(doc.groups, LIMITS.groups, ['groups']);
-  check(doc.graphs, LIMITS.graphs, ['graphs']);
-  if (check(doc.paths, LIMITS.paths, ['paths'])) {
-    (doc.paths as unknown[]).forEach((path, i) => check((path as RawDoc | null)?.points, LIMITS.pathPoints, ['paths', i, 'points']));
-  }
-  if (check(doc.tracks, LIMITS.tracks, ['tracks'])) {
-    (doc.tracks as unknown[]).forEach((track, i) => check((track as RawDoc | null)?.clips, LIMITS.clipsPerTrack, ['tracks', i, 'clips']));
-  }
-  return errors;
 }
 
 /** Renames later duplicates (`id` → `id-2`); references keep pointing at the first holder. */
@@ -127,10 +103,15 @@ function repairDuplicateIds(doc: SceneDoc, warnings: string[]): void {
 }
 
 /** Validates each clip's parameters against its track's stylization, clamping out-of-range numbers. */
-function restoreTrack(track: Track, trackIndex: number, errors: string[], warnings: string[]): Track {
+function restoreTrack(track: Track, trackIndex: number, pathIds: ReadonlySet<string>, errors: string[], warnings: string[]): Track {
   const clips = track.clips.map((clip, clipIndex) => {
     const where: JsonPath = ['tracks', trackIndex, 'clips', clipIndex, 'params'];
+    const errorCount = errors.length;
     const params = restoreParams(track.stylization, clip.params, where, errors, warnings);
+    if (track.stylization === 'motionPath' && errors.length === errorCount) {
+      const { pathId } = params as { pathId: string };
+      if (!pathIds.has(pathId)) errors.push(`${formatPath([...where, 'pathId'])}: no motion path "${pathId}" in this scene`);
+    }
     return { ...clip, params } as Clip;
   });
   clips.sort((a, b) => a.start - b.start);
@@ -176,7 +157,6 @@ function setAt(target: Record<string, unknown>, path: ReadonlyArray<PropertyKey>
 function checkReferences(doc: SceneDoc, errors: string[], warnings: string[]): void {
   const objectIds = new Set(doc.objects.map((o) => o.id));
   const groupIds = new Set(doc.groups.map((g) => g.id));
-  const pathIds = new Set(doc.paths.map((p) => p.id));
   const graphs = new Map(doc.graphs.map((g) => [g.id, g]));
   doc.groups.forEach((group, g) => {
     const members = group.members.filter((member, m) => {
@@ -195,12 +175,6 @@ function checkReferences(doc: SceneDoc, errors: string[], warnings: string[]): v
       const graph = graphs.get(track.graphId);
       const problem = graph ? findClusterProblem(graph, track.stylization) : `no graph "${track.graphId}" in this scene`;
       if (problem) errors.push(`tracks[${t}].graphId: ${problem}`);
-    }
-    if (track.stylization === 'motionPath') {
-      track.clips.forEach((clip, c) => {
-        const pathId = (clip.params as { pathId: string }).pathId;
-        if (!pathIds.has(pathId)) errors.push(`tracks[${t}].clips[${c}].params.pathId: no motion path "${pathId}" in this scene`);
-      });
     }
   });
 }

@@ -1,0 +1,364 @@
+// The one restore path for untrusted documents (io/restore.ts): it never throws, repairs what it
+// safely can (with a warning) and otherwise names what is wrong by JSON path.
+import { describe, expect, it } from 'vitest';
+import { MAX_DOCUMENT_BYTES, parseScene, type ParseResult } from '../../src/io/restore';
+import { evaluate } from '../../src/engine/evaluate';
+import { presetGraph } from '../../src/engine/cluster';
+import demoScene from '../../src/io/demo-scene.json';
+import { linearClip, object, rawScene, track, type Raw } from './helpers/scene';
+import { integer, mulberry32, pick, uniform, type Random } from './helpers/random';
+
+function errorsOf(input: unknown): string[] {
+  const result = parseScene(input);
+  if (result.ok) throw new Error('expected the document to be rejected');
+  return result.errors;
+}
+
+function accepted(input: unknown): Extract<ParseResult, { ok: true }> {
+  const result = parseScene(input);
+  if (!result.ok) throw new Error(`expected the document to be accepted:\n${result.errors.join('\n')}`);
+  return result;
+}
+
+/** A valid one-object scene with one bend track; `edit` changes the raw document in place. */
+function withBend(edit: (doc: Raw & { tracks: Raw[] }) => void = () => {}) {
+  const doc = rawScene({ objects: [object('a')], tracks: [track('t', 'bend', 'a', [linearClip('c', 0, 1, { bendFactor: 1 })])] }) as Raw & { tracks: Raw[] };
+  edit(doc);
+  return doc;
+}
+/** Every message starts with a JSON path (or `(document)`), then a colon. */
+const pathPrefix = /^(\(document\)|[A-Za-z_]\w*(\[\d+\]|\.[A-Za-z_]\w*)*|… and \d+ more problems)(: |$)/;
+
+const clip0 = (doc: { tracks: Raw[] }) => (doc.tracks[0]!.clips as Raw[])[0]!;
+
+describe('the demo scene', () => {
+  it('parses with no errors and no warnings', () => {
+    const result = accepted(demoScene);
+    expect(result.warnings).toEqual([]);
+    expect(result.doc.objects.map((o) => o.id)).toEqual(['floor', 'ball', 'fish']);
+    expect(result.doc.tracks).toHaveLength(4);
+  });
+
+  it('parses from its JSON text the same as from the object', () => {
+    expect(accepted(JSON.stringify(demoScene)).doc).toEqual(accepted(demoScene).doc);
+  });
+});
+
+describe('inputs that are not a scene at all', () => {
+  it('rejects text that is not JSON', () => {
+    expect(errorsOf('not json {')).toEqual([expect.stringMatching(/^\(document\): is not valid JSON/)]);
+  });
+
+  it.each([
+    ['a number', 42, '(document): expected an object, got 42'],
+    ['null', null, '(document): expected an object, got null'],
+    ['an array', [1, 2], '(document): expected an object, got a list of 2'],
+    ['JSON text of a number', '7', '(document): expected an object, got 7'],
+    ['undefined', undefined, '(document): expected an object, got nothing'],
+  ])('rejects %s', (_, input, message) => {
+    expect(errorsOf(input)).toEqual([message]);
+  });
+
+  it('rejects a wrong or missing format tag', () => {
+    expect(errorsOf({ ...rawScene(), format: 'excalidraw' })).toEqual(['format: expected "sway-scene", got "excalidraw" (is this a Sway scene?)']);
+    expect(errorsOf({ version: 1, objects: [] })).toEqual(['format: expected "sway-scene", got nothing (is this a Sway scene?)']);
+  });
+
+  it.each([
+    [0, 'version: expected a whole number from 1 to 1, got 0'],
+    ['1', 'version: expected a whole number from 1 to 1, got "1"'],
+    [1.5, 'version: expected a whole number from 1 to 1, got 1.5'],
+    [undefined, 'version: expected a whole number from 1 to 1, got nothing'],
+    [2, 'version: this document is version 2, made by a newer Sway; this one reads up to version 1'],
+  ])('rejects version %j', (version, message) => {
+    expect(errorsOf({ ...rawScene(), version })).toEqual([message]);
+  });
+
+  it('rejects text longer than the size limit before parsing it', () => {
+    const huge = `{"format":"sway-scene","version":1,"name":"${'x'.repeat(MAX_DOCUMENT_BYTES)}","objects":[]}`;
+    expect(errorsOf(huge)).toEqual(['(document): is 8.0 MB, more than the 8 MB a scene may be']);
+  });
+});
+
+describe('invalid fields', () => {
+  it.each([
+    ['NaN', NaN, 'objects[0].position[1]: expected a number, got NaN'],
+    ['Infinity', Infinity, 'objects[0].position[1]: expected a number, got Infinity'],
+    ['-Infinity', -Infinity, 'objects[0].position[1]: expected a number, got -Infinity'],
+    ['text', '2', 'objects[0].position[1]: expected a number, got "2"'],
+  ])('rejects %s in a number field', (_, value, message) => {
+    expect(errorsOf(rawScene({ objects: [object('a', 'duck', { position: [0, value, 0] })] }))).toEqual([message]);
+  });
+
+  it('rejects wrong types with the path and what was expected', () => {
+    expect(errorsOf(rawScene({ objects: [object('a', 'duck', { name: 5 })] }))).toEqual(['objects[0].name: expected text, got 5']);
+    expect(errorsOf(rawScene({ objects: {} }))).toEqual(['objects: expected a list, got an object']);
+    expect(errorsOf(withBend((d) => { d.tracks[0]!.muted = 'yes'; }))).toEqual(['tracks[0].muted: expected true or false, got "yes"']);
+    expect(errorsOf(rawScene({ objects: [object('a', 'teapot')] }))).toEqual([expect.stringMatching(/^objects\[0\]\.model: expected "ball" or "duck" or "fish" or "floor", got "teapot"$/)]);
+    expect(errorsOf(rawScene({ objects: [object('a', 'duck', { color: 'red' })] }))).toEqual([expect.stringMatching(/^objects\[0\]\.color: .*"#ff8800".*got "red"$/)]);
+  });
+
+  it('rejects a negative clip duration with a precise message', () => {
+    expect(errorsOf(withBend((d) => { clip0(d).duration = -3; }))).toEqual(['tracks[0].clips[0].duration: expected a positive number, got -3']);
+  });
+
+  it('rejects text over a field’s length limit, quoting only its start', () => {
+    const [message] = errorsOf(rawScene({ objects: [object('a', 'duck', { name: 'n'.repeat(121) })] }));
+    expect(message).toBe(`objects[0].name: expected at most 120 characters, got "${'n'.repeat(40)}…"`);
+  });
+
+  it('lists at most 50 problems and says how many more there are', () => {
+    const objects = Array.from({ length: 60 }, (_, i) => object(`o${i}`, 'duck', { color: 'red' }));
+    const errors = errorsOf(rawScene({ objects }));
+    expect(errors).toHaveLength(51);
+    expect(errors[0]).toMatch(/^objects\[0\]\.color: /);
+    expect(errors[50]).toBe('… and 10 more problems');
+  });
+});
+
+describe('oversized lists', () => {
+  it('rejects 100000 objects quickly, naming `objects`, without walking them', () => {
+    // Each element is invalid too: walking them would report (and spend time on) 200000 more problems.
+    const objects = Array.from({ length: 100_000 }, (_, i) => ({ id: `o${i}` }));
+    const started = performance.now();
+    const errors = errorsOf(rawScene({ objects }));
+    expect(performance.now() - started).toBeLessThan(100); // the list is not walked element by element
+    expect(errors).toEqual(['objects: expected at most 500 items, got 100000']);
+  });
+
+  it('rejects oversized nested lists by path', () => {
+    const points = Array.from({ length: 2001 }, (_, i) => [i, 0, 0]);
+    expect(errorsOf(rawScene({ paths: [{ id: 'p', name: 'p', points }] }))).toEqual(['paths[0].points: expected at most 2000 items, got 2001']);
+    const clips = Array.from({ length: 2001 }, (_, i) => linearClip(`c${i}`, i, 1, {}));
+    expect(errorsOf(withBend((d) => { d.tracks[0]!.clips = clips; }))).toEqual(['tracks[0].clips: expected at most 2000 items, got 2001']);
+  });
+});
+
+describe('repairs, each with a warning', () => {
+  it('drops unknown fields', () => {
+    const raw = withBend((d) => {
+      d.extra = 1;
+      (d.objects as Raw[])[0]!.wings = 2;
+      d.tracks[0]!.colour = 'blue';
+      (clip0(d).params as Raw).bogus = true;
+    });
+    const { doc } = accepted(raw);
+    expect(doc).not.toHaveProperty('extra');
+    expect(doc.objects[0]).not.toHaveProperty('wings');
+    expect(doc.tracks[0]).not.toHaveProperty('colour');
+    expect(doc.tracks[0]!.clips[0]!.params).not.toHaveProperty('bogus');
+  });
+
+  it('renames duplicate ids and keeps references on the first holder', () => {
+    const raw = withBend((d) => {
+      d.objects = [object('a', 'duck'), object('a', 'fish'), object('a-2', 'ball')];
+      d.groups = [{ id: 'a', name: 'g', members: ['a'] }]; // objects and groups share a namespace
+    });
+    const { doc, warnings } = accepted(raw);
+    expect(doc.objects.map((o) => [o.id, o.model])).toEqual([['a', 'duck'], ['a-2', 'fish'], ['a-2-2', 'ball']]);
+    expect(doc.groups[0]!.id).toBe('a-3');
+    expect(warnings).toEqual([
+      'objects[1].id: "a" was used twice; renamed to "a-2"',
+      'objects[2].id: "a-2" was used twice; renamed to "a-2-2"',
+      'groups[0].id: "a" was used twice; renamed to "a-3"',
+    ]);
+    expect(doc.tracks[0]!.target.id).toBe('a');
+  });
+
+  it('clamps out-of-range clip parameters to their limits', () => {
+    const { doc, warnings } = accepted(withBend((d) => { (clip0(d).params as Raw).bendFactor = 50; }));
+    expect(doc.tracks[0]!.clips[0]!.params).toMatchObject({ bendFactor: 10 });
+    expect(warnings).toEqual(['tracks[0].clips[0].params.bendFactor: expected a number ≤ 10, got 50; set to 10']);
+  });
+
+  it('clamps each element of a tuple parameter', () => {
+    const raw = rawScene({ objects: [object('a')], tracks: [track('t', 'scale', 'a', [linearClip('c', 0, 1, { endScale: [0, 1, 200] })])] });
+    const { doc, warnings } = accepted(raw);
+    expect(doc.tracks[0]!.clips[0]!.params).toMatchObject({ endScale: [0.01, 1, 100] });
+    expect(warnings).toHaveLength(2);
+    expect(warnings[0]).toMatch(/^tracks\[0\]\.clips\[0\]\.params\.endScale\[0\]: .*got 0; set to 0\.01$/);
+    expect(warnings[1]).toMatch(/^tracks\[0\]\.clips\[0\]\.params\.endScale\[2\]: .*got 200; set to 100$/);
+  });
+
+  it('removes group members that name no object', () => {
+    const { doc, warnings } = accepted(rawScene({ objects: [object('a')], groups: [{ id: 'g', name: 'g', members: ['a', 'ghost', 'a'] }] }));
+    expect(doc.groups[0]!.members).toEqual(['a']);
+    expect(warnings).toEqual(['groups[0].members[1]: no object "ghost"; removed from the group']);
+  });
+
+  it('does not clamp a wrong type in a clip parameter: that is an error', () => {
+    expect(errorsOf(withBend((d) => { (clip0(d).params as Raw).bendFactor = 'lots'; }))).toEqual([
+      'tracks[0].clips[0].params.bendFactor: expected a number, got "lots"',
+    ]);
+  });
+});
+
+describe('references and timing', () => {
+  it('rejects a track targeting a missing object or group', () => {
+    expect(errorsOf(withBend((d) => { d.tracks[0]!.target = { kind: 'object', id: 'ghost' }; }))).toEqual(['tracks[0].target.id: no object "ghost" in this scene']);
+    expect(errorsOf(withBend((d) => { d.tracks[0]!.target = { kind: 'group', id: 'a' }; }))).toEqual(['tracks[0].target.id: no group "a" in this scene']);
+  });
+
+  it('rejects a motion path clip naming a missing path', () => {
+    const raw = rawScene({ objects: [object('a')], tracks: [track('t', 'motionPath', 'a', [linearClip('c', 0, 1, { pathId: 'nowhere' })])] });
+    expect(errorsOf(raw)).toEqual(['tracks[0].clips[0].params.pathId: no motion path "nowhere" in this scene']);
+  });
+
+  it('names the missing path by the clip’s index in the document, even when clips are out of order', () => {
+    const raw = rawScene({
+      objects: [object('a')],
+      paths: [{ id: 'p', name: 'p', points: [[0, 0, 0], [1, 0, 0]] }],
+      tracks: [track('t', 'motionPath', 'a', [linearClip('late', 5, 1, { pathId: 'p' }), linearClip('early', 0, 1, { pathId: 'nowhere' })])],
+    });
+    expect(errorsOf(raw)).toEqual(['tracks[0].clips[1].params.pathId: no motion path "nowhere" in this scene']);
+  });
+
+  it('reports a motion path clip without a path once', () => {
+    const raw = rawScene({ objects: [object('a')], tracks: [track('t', 'motionPath', 'a', [linearClip('c', 0, 1, {})])] });
+    expect(errorsOf(raw)).toEqual(['tracks[0].clips[0].params.pathId: expected text, got nothing']);
+  });
+
+  it('rejects overlapping clips on one track, and accepts touching ones in any order', () => {
+    const overlapping = withBend((d) => { d.tracks[0]!.clips = [linearClip('x', 0, 1, {}), linearClip('y', 0.5, 1, {})]; });
+    expect(errorsOf(overlapping)).toEqual(['tracks[0].clips: clip "y" starts at 0.5s, inside clip "x" (0s–1s); clips of one track may not overlap']);
+    const touching = withBend((d) => { d.tracks[0]!.clips = [linearClip('y', 1, 1, {}), linearClip('x', 0, 1, {})]; });
+    expect(accepted(touching).doc.tracks[0]!.clips.map((c) => c.id)).toEqual(['x', 'y']);
+  });
+
+  it('rejects a broken graph reference', () => {
+    expect(errorsOf(withBend((d) => { d.tracks[0]!.graphId = 'nope'; }))).toEqual(['tracks[0].graphId: no graph "nope" in this scene']);
+    const wrongKind = withBend((d) => { d.graphs = [presetGraph('scale', 'g')]; d.tracks[0]!.graphId = 'g'; });
+    expect(errorsOf(wrongKind)).toEqual(['tracks[0].graphId: graph "g" runs scale, but the track is bend']);
+    const unwired = withBend((d) => { d.graphs = [{ ...presetGraph('bend', 'g'), edges: [] }]; d.tracks[0]!.graphId = 'g'; });
+    expect(errorsOf(unwired)).toEqual(['tracks[0].graphId: graph "g": no Action node is connected to the Effect node']);
+    const wired = withBend((d) => { d.graphs = [presetGraph('bend', 'g')]; d.tracks[0]!.graphId = 'g'; });
+    expect(accepted(wired).doc.tracks[0]!.graphId).toBe('g');
+  });
+});
+
+describe('documents restore accepts can be evaluated', () => {
+  /** Accepted documents must evaluate to finite poses; rejecting them is fine too. */
+  function expectRejectedOrFinite(raw: Raw): void {
+    const result = parseScene(raw);
+    if (!result.ok) {
+      expect(result.errors[0]).toMatch(pathPrefix);
+      return;
+    }
+    for (const t of [0, 0.5, 1]) {
+      for (const pose of evaluate(result.doc, t)) {
+        expect([...pose.position.toArray(), ...pose.quaternion.toArray(), ...pose.lattice].every(Number.isFinite)).toBe(true);
+      }
+    }
+  }
+
+  it('a motion path with a huge but finite coordinate (1e308)', () => {
+    expectRejectedOrFinite(rawScene({
+      objects: [object('a')],
+      paths: [{ id: 'p', name: 'p', points: [[0, 0, 0], [1, 1e308, 0], [2, 0, 0]] }],
+      tracks: [track('t', 'motionPath', 'a', [linearClip('c', 0, 1, { pathId: 'p' })])],
+    }));
+  });
+
+  it('a freeform Bend Center with a huge but finite coordinate (1e308)', () => {
+    expectRejectedOrFinite(rawScene({
+      objects: [object('a')],
+      tracks: [track('t', 'bend', 'a', [linearClip('c', 0, 1, { bendCenter: 'freeform', bendCenterPoint: [1e308, 0, 0], bendDirection: '+Y', bendFactor: 10 })])],
+    }));
+  });
+});
+
+// ─── Fuzz ─────────────────────────────────────────────────────────────────────────────────────
+
+const KEYS = ['format', 'version', 'objects', 'tracks', 'paths', 'groups', 'graphs', 'id', 'name', 'model', 'clips', 'params', 'start', 'duration', 'target', 'kind', 'points', 'nodes', 'edges', 'curve', '__proto__', 'constructor'];
+const ATOMS: unknown[] = [0, -0, 1, -3, 0.5, 1e308, -1e308, NaN, Infinity, -Infinity, '', 'a', 'sway-scene', 'duck', 'bend', 'motionPath', 'object', 'group', true, false, null, undefined];
+
+function randomValue(random: Random, depth: number): unknown {
+  const roll = random();
+  if (depth <= 0 || roll < 0.45) return random() < 0.3 ? uniform(random, -1e3, 1e3) : pick(random, ATOMS);
+  if (roll < 0.7) return Array.from({ length: integer(random, 0, 4) }, () => randomValue(random, depth - 1));
+  const out: Record<string, unknown> = {};
+  for (let n = integer(random, 0, 5); n > 0; n--) out[pick(random, KEYS)] = randomValue(random, depth - 1);
+  return out;
+}
+
+/** Every string in the demo, so a mutation can swap one id for another (a plausible mistake). */
+const DEMO_STRINGS = JSON.stringify(demoScene).match(/"[^"]*"/g)!.map((s) => JSON.parse(s) as string);
+
+/** A plausible edit of a leaf: nearby or edge numbers, other ids and names, or any random value. */
+function mutateLeaf(random: Random, leaf: unknown): unknown {
+  const roll = random();
+  if (typeof leaf === 'number' && roll < 0.6) return random() < 0.5 ? leaf + uniform(random, -3, 3) : pick(random, [0, -1, 1e-12, 11, 100, 4000]);
+  if (typeof leaf === 'string' && roll < 0.6) return pick(random, DEMO_STRINGS);
+  return randomValue(random, 2);
+}
+
+/** Edits, deletes or replaces one random node of a copy of `doc`. */
+function mutate(random: Random, doc: unknown): unknown {
+  const copy = structuredClone(doc) as Record<string, unknown>;
+  let node: Record<string, unknown> = copy;
+  for (let depth = 0; depth < 8; depth++) {
+    const keys = Object.keys(node);
+    if (keys.length === 0) break;
+    const key = pick(random, keys);
+    const child = node[key];
+    if (child === null || typeof child !== 'object' || random() < 0.1) {
+      if (random() < 0.15) delete node[key];
+      else node[key] = mutateLeaf(random, child);
+      return copy;
+    }
+    node = child as Record<string, unknown>;
+  }
+  return copy;
+}
+
+function expectWellFormed(result: ParseResult): void {
+  if (result.ok) {
+    expect(result.warnings.every((w) => pathPrefix.test(w))).toBe(true);
+    return;
+  }
+  expect(result.errors.length).toBeGreaterThan(0);
+  for (const error of result.errors) {
+    expect(typeof error).toBe('string');
+    expect(error, error).toMatch(pathPrefix);
+    // The catch-all in parseScene means restore itself crashed on this input.
+    expect(error, error).not.toMatch(/could not be read/);
+  }
+}
+
+describe('fuzz', () => {
+  for (const seed of [101, 202, 303]) {
+    it(`never throws and always names a path for random JSON-ish values (seed ${seed})`, () => {
+      const random = mulberry32(seed);
+      for (let n = 0; n < 400; n++) {
+        const value = randomValue(random, 4);
+        const input = random() < 0.5 ? value : { format: 'sway-scene', version: 1, ...(typeof value === 'object' && value !== null && !Array.isArray(value) ? value : {}) };
+        expectWellFormed(parseScene(input));
+        expectWellFormed(parseScene(JSON.stringify(input) ?? 'undefined'));
+      }
+    });
+
+    it(`mutated demo scenes are rejected cleanly, or restored to a document that round-trips and evaluates (seed ${seed})`, () => {
+      const random = mulberry32(seed + 7);
+      let acceptedCount = 0;
+      for (let n = 0; n < 300; n++) {
+        let raw: unknown = demoScene;
+        for (let m = integer(random, 1, 2); m > 0; m--) raw = mutate(random, raw);
+        const result = parseScene(raw);
+        expectWellFormed(result);
+        if (!result.ok) continue;
+        acceptedCount++;
+        // A restored document is a fixed point: restoring it again changes nothing and warns of nothing.
+        const saved = JSON.parse(JSON.stringify(result.doc)); // as a file or link would carry it (-0 becomes 0)
+        const again = accepted(saved);
+        expect(again.warnings).toEqual([]);
+        expect(again.doc).toEqual(saved);
+        for (const t of [0, 1.7, 5]) {
+          for (const pose of evaluate(result.doc, t)) {
+            expect([...pose.position.toArray(), ...pose.quaternion.toArray(), ...pose.lattice].every(Number.isFinite)).toBe(true);
+          }
+        }
+      }
+      expect(acceptedCount).toBeGreaterThan(20); // the fuzz must reach the repair and evaluate paths
+    });
+  }
+});
