@@ -8,6 +8,7 @@ export interface PlaybackState {
   loop: boolean;
   setTime(time: number): void;
   setPlaying(playing: boolean): void;
+  setLoop(loop: boolean): void;
   toggle(): void;
 }
 
@@ -20,6 +21,9 @@ export const usePlayback = create<PlaybackState>()((set, get) => ({
   },
   setPlaying(playing) {
     set({ playing });
+  },
+  setLoop(loop) {
+    set({ loop });
   },
   toggle() {
     set({ playing: !get().playing });

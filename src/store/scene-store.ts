@@ -1,5 +1,6 @@
 // The store is the only writer of the document. Historic state (the document) is undoable;
-// ahistoric state (selection, messages) is not, and changing it never clears redo.
+// everything else (selection, zoom, messages: see ui-store) is not, and changing it never clears
+// redo. A gesture (a drag) previews edits live and lands in the history as one step.
 import { create } from 'zustand';
 import type { SceneDoc } from '../engine/schema';
 import { loadDemoScene } from '../io/demo';
@@ -14,48 +15,75 @@ export interface LoadReport {
   warnings: string[];
 }
 
+export type Edit = (doc: SceneDoc) => SceneDoc;
+
 export interface SceneState {
   doc: SceneDoc;
   past: SceneDoc[];
   future: SceneDoc[];
-  selectedObjectId: string | null;
+  /** The document when the running gesture began; null outside gestures. */
+  gestureBase: SceneDoc | null;
   loadReport: LoadReport | null;
-  /** Applies a document edit `(doc) => doc` as one undo step. */
-  apply(edit: (doc: SceneDoc) => SceneDoc): void;
+  /** Applies a document edit as one undo step. */
+  apply(edit: Edit): void;
+  /** Starts a gesture; `preview` then shows edits of the document as it was at this moment. */
+  beginGesture(): void;
+  preview(edit: Edit): void;
+  /** Ends the gesture: its last preview becomes one undo step (none if nothing changed). */
+  commitGesture(): void;
+  cancelGesture(): void;
   undo(): void;
   redo(): void;
-  select(objectId: string | null): void;
   /** Reads an untrusted document; on any error the current scene stays as it was. */
   load(input: unknown, source: string): boolean;
   dismissReport(): void;
 }
 
+const pushed = (past: SceneDoc[], doc: SceneDoc) => [...past.slice(-HISTORY_LIMIT + 1), doc];
+
 export const useScene = create<SceneState>()((set, get) => ({
   doc: loadDemoScene(),
   past: [],
   future: [],
-  selectedObjectId: null,
+  gestureBase: null,
   loadReport: null,
   apply(edit) {
+    get().commitGesture();
     const { doc, past } = get();
     const next = edit(doc);
     if (next === doc) return;
-    set({ doc: next, past: [...past.slice(-HISTORY_LIMIT + 1), doc], future: [] });
+    set({ doc: next, past: pushed(past, doc), future: [] });
+  },
+  beginGesture() {
+    if (!get().gestureBase) set({ gestureBase: get().doc });
+  },
+  preview(edit) {
+    const { gestureBase } = get();
+    if (gestureBase) set({ doc: edit(gestureBase) });
+  },
+  commitGesture() {
+    const { gestureBase, doc, past } = get();
+    if (!gestureBase) return;
+    if (doc === gestureBase) set({ gestureBase: null });
+    else set({ gestureBase: null, past: pushed(past, gestureBase), future: [] });
+  },
+  cancelGesture() {
+    const { gestureBase } = get();
+    if (gestureBase) set({ doc: gestureBase, gestureBase: null });
   },
   undo() {
+    get().commitGesture();
     const { doc, past, future } = get();
     const previous = past[past.length - 1];
     if (!previous) return;
     set({ doc: previous, past: past.slice(0, -1), future: [doc, ...future] });
   },
   redo() {
+    get().commitGesture();
     const { doc, past, future } = get();
     const next = future[0];
     if (!next) return;
     set({ doc: next, past: [...past, doc], future: future.slice(1) });
-  },
-  select(objectId) {
-    set({ selectedObjectId: objectId });
   },
   load(input, source) {
     const result = parseScene(input);
@@ -63,12 +91,12 @@ export const useScene = create<SceneState>()((set, get) => ({
       set({ loadReport: { source, errors: result.errors, warnings: [] } });
       return false;
     }
+    get().commitGesture();
     const { doc, past } = get();
     set({
       doc: result.doc,
-      past: [...past.slice(-HISTORY_LIMIT + 1), doc],
+      past: pushed(past, doc),
       future: [],
-      selectedObjectId: null,
       loadReport: result.warnings.length ? { source, errors: [], warnings: result.warnings } : null,
     });
     return true;

@@ -1,0 +1,60 @@
+// Ahistoric UI state: selection, timeline zoom, clipboard, collapsed rows, a status message.
+// None of it is undone, and changing it never touches the document's history.
+import { create } from 'zustand';
+import type { ClipboardEntry } from './edits';
+
+export const MIN_ZOOM = 20;
+export const MAX_ZOOM = 600;
+
+export interface UiState {
+  /** Selected objects (several, for grouping); the first is the one the inspector shows. */
+  selectedObjectIds: string[];
+  selectedClipIds: string[];
+  /** Timeline zoom, pixels per second. */
+  zoom: number;
+  collapsedRows: Record<string, true>;
+  clipboard: ClipboardEntry[];
+  /** A short message about the last refused or notable action, shown in the timeline. */
+  status: string | null;
+  selectObject(id: string | null, additive?: boolean): void;
+  selectClips(ids: string[], additive?: boolean): void;
+  setZoom(zoom: number): void;
+  toggleRow(rowId: string): void;
+  setClipboard(entries: ClipboardEntry[]): void;
+  setStatus(status: string | null): void;
+}
+
+const toggled = (list: string[], id: string) => (list.includes(id) ? list.filter((x) => x !== id) : [...list, id]);
+
+export const useUi = create<UiState>()((set, get) => ({
+  selectedObjectIds: [],
+  selectedClipIds: [],
+  zoom: 120,
+  collapsedRows: {},
+  clipboard: [],
+  status: null,
+  selectObject(id, additive = false) {
+    if (id === null) set({ selectedObjectIds: [], selectedClipIds: [] });
+    else if (additive) set({ selectedObjectIds: toggled(get().selectedObjectIds, id) });
+    else set({ selectedObjectIds: [id], selectedClipIds: [] });
+  },
+  selectClips(ids, additive = false) {
+    if (!additive) set({ selectedClipIds: ids });
+    else set({ selectedClipIds: ids.reduce(toggled, get().selectedClipIds) });
+  },
+  setZoom(zoom) {
+    set({ zoom: Math.min(MAX_ZOOM, Math.max(MIN_ZOOM, zoom)) });
+  },
+  toggleRow(rowId) {
+    const collapsed = { ...get().collapsedRows };
+    if (collapsed[rowId]) delete collapsed[rowId];
+    else collapsed[rowId] = true;
+    set({ collapsedRows: collapsed });
+  },
+  setClipboard(entries) {
+    set({ clipboard: entries });
+  },
+  setStatus(status) {
+    set({ status });
+  },
+}));

@@ -1,0 +1,75 @@
+import { beforeEach, describe, expect, it } from 'vitest';
+import { moveClips, renameObject } from '../../src/store/edits';
+import { loadDemoScene } from '../../src/io/demo';
+import { useScene } from '../../src/store/scene-store';
+import { useUi } from '../../src/store/ui-store';
+
+const store = () => useScene.getState();
+const ballName = () => store().doc.objects.find((o) => o.id === 'ball')!.name;
+const clipStart = (id: string) => store().doc.tracks.flatMap((t) => t.clips).find((c) => c.id === id)!.start;
+
+describe('undo and redo', () => {
+  beforeEach(() => useScene.setState({ doc: loadDemoScene(), past: [], future: [], gestureBase: null }));
+
+  it('undoes and redoes a sequence of edits in order', () => {
+    store().apply((doc) => renameObject(doc, 'ball', 'One'));
+    store().apply((doc) => renameObject(doc, 'ball', 'Two'));
+    store().undo();
+    expect(ballName()).toBe('One');
+    store().undo();
+    expect(ballName()).toBe('Ball');
+    store().undo(); // nothing left: no change
+    expect(ballName()).toBe('Ball');
+    store().redo();
+    store().redo();
+    expect(ballName()).toBe('Two');
+  });
+
+  it('a refused edit is not a step', () => {
+    store().apply((doc) => renameObject(doc, 'ball', ''));
+    expect(store().past).toHaveLength(0);
+  });
+
+  it('a new edit clears redo; selection and zoom do not', () => {
+    store().apply((doc) => renameObject(doc, 'ball', 'One'));
+    store().undo();
+    useUi.getState().selectClips(['fish-bend-1']);
+    useUi.getState().setZoom(300);
+    useUi.getState().selectObject('ball');
+    expect(store().future).toHaveLength(1);
+    store().apply((doc) => renameObject(doc, 'ball', 'Other'));
+    expect(store().future).toHaveLength(0);
+  });
+
+  it('a whole drag is one step, previewed live from where it began', () => {
+    store().beginGesture();
+    for (const delta of [0.1, 0.2, 0.3]) store().preview((doc) => moveClips(doc, ['fish-bend-2'], delta));
+    expect(clipStart('fish-bend-2')).toBeCloseTo(1.8, 9);
+    store().commitGesture();
+    expect(store().past).toHaveLength(1);
+    store().undo();
+    expect(clipStart('fish-bend-2')).toBe(1.5);
+    store().redo();
+    expect(clipStart('fish-bend-2')).toBeCloseTo(1.8, 9);
+  });
+
+  it('a cancelled or motionless drag leaves no step', () => {
+    store().beginGesture();
+    store().preview((doc) => moveClips(doc, ['fish-bend-2'], 0.2));
+    store().cancelGesture();
+    expect(clipStart('fish-bend-2')).toBe(1.5);
+    store().beginGesture();
+    store().commitGesture();
+    expect(store().past).toHaveLength(0);
+  });
+
+  it('opening a document is a step; a malformed one changes nothing', () => {
+    const before = store().doc;
+    expect(store().load('{"format": "nope"}', 'bad.json')).toBe(false);
+    expect(store().doc).toBe(before);
+    expect(store().loadReport?.errors[0]).toContain('format');
+    expect(store().load(JSON.stringify({ ...before, name: 'Other' }), 'other.json')).toBe(true);
+    store().undo();
+    expect(store().doc).toBe(before);
+  });
+});
