@@ -1,7 +1,7 @@
 // paper §5.1–5.2: every clip runs through a node cluster, Animation → Action → Effect.
 // Presets are factories that build clusters; a track without a graph of its own runs its preset's.
 import { DEFAULT_CURVE } from './curve';
-import type { ActionType, CurvePoint, NodeGraph, Stylization } from './schema';
+import type { ActionType, CurvePoint, NodeGraph, SceneDoc, Stylization, Track } from './schema';
 
 export interface ResolvedCluster {
   /** The Animation node's curve points. */
@@ -76,4 +76,13 @@ export function presetCluster(stylization: Stylization): ResolvedCluster {
     presetClusters.set(stylization, cluster);
   }
   return cluster;
+}
+
+/** The cluster a track's clips run through: its own graph's, or its preset's. */
+export function trackCluster(doc: SceneDoc, track: Track): ResolvedCluster {
+  if (track.graphId === null) return presetCluster(track.stylization);
+  const graph = doc.graphs.find((g) => g.id === track.graphId);
+  const result = graph ? resolveCluster(graph, track.stylization) : null;
+  // restore rejects broken graphs, so this fallback only guards documents built in code.
+  return result?.ok ? result.cluster : presetCluster(track.stylization);
 }

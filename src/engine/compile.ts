@@ -2,7 +2,7 @@
 // curves packed, paths baked, targets as indices, and one reusable Pose per object.
 // Compiled once per document object (documents are immutable; an edit makes a new one).
 import { Euler, Quaternion, Vector3 } from 'three';
-import { presetCluster, resolveCluster, type ResolvedCluster } from './cluster';
+import { trackCluster } from './cluster';
 import { easedCurvePoints, packCurve, type PackedCurve } from './curve';
 import { LATTICE_FLOATS, type LatticeBox } from './ffd';
 import modelCatalog from './model-catalog.json';
@@ -10,7 +10,7 @@ import { bakePath, type BakedPath } from './path';
 import { prepareBend, prepareScale } from './actions';
 import { LatticeAccumulator, type DirectionalRamp, type SeparableRamp } from './lattice-accumulator';
 import type { ScheduleCursor, ClipTiming } from './schedule';
-import type { ActionType, BendParams, Clip, MotionPathParams, ScaleParams, SceneDoc, Track } from './schema';
+import type { ActionType, BendParams, Clip, MotionPathParams, ScaleParams, SceneDoc } from './schema';
 
 export interface Pose {
   objectId: string;
@@ -71,15 +71,6 @@ export function modelBox(model: string): LatticeBox {
 
 const DEG = Math.PI / 180;
 
-function clusterFor(doc: SceneDoc, track: Track): ResolvedCluster {
-  if (track.graphId === null) return presetCluster(track.stylization);
-  const graph = doc.graphs.find((g) => g.id === track.graphId);
-  const result = graph ? resolveCluster(graph, track.stylization) : null;
-  // restore rejects broken graphs, so this fallback only guards documents built in code.
-  return result?.ok ? result.cluster : presetCluster(track.stylization);
-}
-
-
 export function compileScene(doc: SceneDoc): CompiledScene {
   const objectIndex = new Map(doc.objects.map((o, i) => [o.id, i]));
   const groups = new Map(doc.groups.map((g) => [g.id, g.members]));
@@ -104,7 +95,7 @@ export function compileScene(doc: SceneDoc): CompiledScene {
     const memberIds = track.target.kind === 'object' ? [track.target.id] : (groups.get(track.target.id) ?? []);
     const targets = Int32Array.from(memberIds.map((id) => objectIndex.get(id) ?? -1).filter((i) => i >= 0));
     if (targets.length === 0) continue;
-    const cluster = clusterFor(doc, track);
+    const cluster = trackCluster(doc, track);
     const clips = [...track.clips]
       .sort((a, b) => a.start - b.start)
       .map((clip): CompiledClip => ({

@@ -3,7 +3,9 @@ import { useScene } from '../store/scene-store';
 import { LoadReport } from './panels/LoadReport';
 import { Outliner } from './panels/Outliner';
 import { openSceneFile, TopBar } from './panels/TopBar';
-import { Transport } from './panels/Transport';
+import { Inspector } from './inspector/Inspector';
+import { LibraryPanel } from './library/LibraryPanel';
+import { Timeline } from './timeline/Timeline';
 import { Viewport } from './viewport/Viewport';
 
 export function App() {
@@ -38,10 +40,14 @@ export function App() {
     <div className="app">
       <TopBar />
       <main className="workspace">
+        <LibraryPanel />
         <Viewport />
-        <Outliner />
+        <div className="side-column">
+          <Outliner />
+          <Inspector />
+        </div>
       </main>
-      <Transport />
+      <Timeline />
       <LoadReport />
     </div>
   );

@@ -1,9 +1,10 @@
 import { useScene } from '../../store/scene-store';
+import { useUi } from '../../store/ui-store';
 
 /** The scene's objects; clicking one selects it, as clicking it in the viewport does. */
 export function Outliner() {
   const objects = useScene((state) => state.doc.objects);
-  const selectedId = useScene((state) => state.selectedObjectId);
+  const selectedIds = useUi((state) => state.selectedObjectIds);
   return (
     <aside className="outliner" aria-label="Objects">
       <h2>Objects</h2>
@@ -12,8 +13,8 @@ export function Outliner() {
           <li key={object.id}>
             <button
               type="button"
-              aria-pressed={object.id === selectedId}
-              onClick={() => useScene.getState().select(object.id)}
+              aria-pressed={selectedIds.includes(object.id)}
+              onClick={(event) => useUi.getState().selectObject(object.id, event.shiftKey)}
             >
               <span className="swatch" style={{ background: object.color }} />
               {object.name}
@@ -23,7 +24,7 @@ export function Outliner() {
         ))}
       </ul>
       <p className="selection" data-testid="selection">
-        {selectedId ? `Selected: ${objects.find((o) => o.id === selectedId)?.name ?? selectedId}` : 'Nothing selected'}
+        {selectedIds.length ? `Selected: ${selectedIds.map((id) => objects.find((o) => o.id === id)?.name ?? id).join(', ')}` : 'Nothing selected'}
       </p>
     </aside>
   );

@@ -5,7 +5,7 @@ import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { modelBox } from '../../engine/compile';
 import modelCatalog from '../../engine/model-catalog.json';
 import type { SceneObject } from '../../engine/schema';
-import { useScene } from '../../store/scene-store';
+import { useUi } from '../../store/ui-store';
 import { createFfdMaterials } from './ffd-material';
 import type { MeshRegistry } from './mesh-registry';
 
@@ -42,7 +42,7 @@ export function ObjectMesh({ object, selected, registry }: Props) {
   const onClick = (event: ThreeEvent<MouseEvent>) => {
     if (event.delta > CLICK_SLOP_PX) return; // an orbit drag, not a click
     event.stopPropagation();
-    useScene.getState().select(object.id);
+    useUi.getState().selectObject(object.id, event.shiftKey);
   };
 
   return (

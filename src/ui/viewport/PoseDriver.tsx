@@ -6,6 +6,7 @@ import { useEffect, useRef } from 'react';
 import { evaluate } from '../../engine/evaluate';
 import { advancePlayhead, usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
+import { recordFrameDrawn } from './frame-probe';
 import type { MeshRegistry } from './mesh-registry';
 
 const MAX_FRAME_STEP = 0.1;
@@ -32,6 +33,11 @@ export function PoseDriver({ registry }: { registry: MeshRegistry }) {
     registry.applyPoses(evaluate(doc, usePlayback.getState().time));
     if (playing) invalidate();
   }, -1);
+  // After r3f's own render (priority 1 takes over rendering, so render here explicitly).
+  useFrame(({ gl, scene, camera }) => {
+    gl.render(scene, camera);
+    recordFrameDrawn();
+  }, 1);
 
   return null;
 }

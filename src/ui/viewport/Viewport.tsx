@@ -1,6 +1,7 @@
 import { Canvas } from '@react-three/fiber';
 import { Suspense, useState } from 'react';
 import { useScene } from '../../store/scene-store';
+import { useUi } from '../../store/ui-store';
 import { MeshRegistry } from './mesh-registry';
 import { ObjectMesh } from './ObjectMesh';
 import { OrbitCamera } from './OrbitCamera';
@@ -8,7 +9,7 @@ import { PoseDriver } from './PoseDriver';
 
 export function Viewport() {
   const objects = useScene((state) => state.doc.objects);
-  const selectedId = useScene((state) => state.selectedObjectId);
+  const selectedId = useUi((state) => state.selectedObjectIds[0] ?? null);
   const [registry] = useState(() => new MeshRegistry());
   return (
     <div className="viewport" data-testid="viewport">
@@ -19,7 +20,7 @@ export function Viewport() {
         // preserveDrawingBuffer keeps the last frame readable (pixel checks, snapshots).
         gl={{ preserveDrawingBuffer: true, antialias: true }}
         camera={{ position: [0, 3.2, 10], fov: 42, near: 0.1, far: 200 }}
-        onPointerMissed={() => useScene.getState().select(null)}
+        onPointerMissed={() => useUi.getState().selectObject(null)}
       >
         <color attach="background" args={['#eef1f5']} />
         <hemisphereLight args={['#ffffff', '#8d8a80', 1.1]} />

@@ -1,0 +1,129 @@
+// The preset library (paper §4.2): drag a preset onto an object's row, or onto a free time range
+// of one of its tracks, to add a clip there. Clicking a preset adds it to the selected object at
+// the playhead. Plain pointer events: the card follows the pointer and the row under it lights up.
+import { useRef, type PointerEvent } from 'react';
+import { PRESETS, type PresetInfo } from '../../engine/presets';
+import type { Stylization } from '../../engine/schema';
+import { addClip, type Target } from '../../store/edits';
+import { usePlayback } from '../../store/playback';
+import { useScene } from '../../store/scene-store';
+import { snapCandidates, snapTime } from '../../store/snap';
+import { useUi } from '../../store/ui-store';
+import { SNAP_PX, timeAtClientX } from '../timeline/geometry';
+import { addPresetAtPlayhead } from '../timeline/RowHeader';
+import { timelineRows } from '../timeline/rows';
+import { PresetIcon } from './PresetIcon';
+
+interface Drop {
+  target: Target;
+  trackId?: string;
+  start: number;
+  row: HTMLElement;
+}
+
+/** Where a preset released at (x, y) would land, or null when not over a timeline row. */
+function dropAt(x: number, y: number, snapping: boolean): Drop | null {
+  const row = (document.elementFromPoint(x, y) as HTMLElement | null)?.closest<HTMLElement>('[data-drop-row]');
+  const lane = row?.querySelector<HTMLElement>('[data-lane]');
+  if (!row || !lane) return null;
+  const { doc } = useScene.getState();
+  const zoom = useUi.getState().zoom;
+  const raw = timeAtClientX(x, lane.getBoundingClientRect().left, zoom);
+  const start = snapping ? snapTime(raw, snapCandidates(doc, new Set(), usePlayback.getState().time), SNAP_PX / zoom, doc.settings.fps).time : raw;
+  const target: Target = { kind: row.dataset.targetKind === 'group' ? 'group' : 'object', id: row.dataset.dropRow! };
+  return { target, trackId: row.dataset.trackId, start, row };
+}
+
+function PresetCard({ preset }: { preset: PresetInfo }) {
+  const ghost = useRef<HTMLDivElement>(null);
+  const drag = useRef<{ x: number; y: number; moved: boolean; over: HTMLElement | null } | null>(null);
+
+  const highlight = (row: HTMLElement | null) => {
+    const state = drag.current!;
+    if (state.over === row) return;
+    state.over?.classList.remove('drop-target');
+    row?.classList.add('drop-target');
+    state.over = row;
+  };
+  const onPointerDown = (event: PointerEvent<HTMLButtonElement>) => {
+    if (event.button !== 0) return;
+    event.currentTarget.setPointerCapture(event.pointerId);
+    drag.current = { x: event.clientX, y: event.clientY, moved: false, over: null };
+  };
+  const onPointerMove = (event: PointerEvent<HTMLButtonElement>) => {
+    const state = drag.current;
+    if (!state) return;
+    if (!state.moved && Math.hypot(event.clientX - state.x, event.clientY - state.y) < 4) return;
+    state.moved = true;
+    if (ghost.current) {
+      ghost.current.style.display = 'flex';
+      ghost.current.style.transform = `translate(${event.clientX + 8}px, ${event.clientY + 8}px)`;
+    }
+    highlight(dropAt(event.clientX, event.clientY, !event.altKey)?.row ?? null);
+  };
+  const onPointerUp = (event: PointerEvent<HTMLButtonElement>) => {
+    const state = drag.current;
+    if (!state) return;
+    highlight(null);
+    drag.current = null;
+    if (ghost.current) ghost.current.style.display = 'none';
+    if (!state.moved) return addToSelection(preset.stylization);
+    const drop = dropAt(event.clientX, event.clientY, !event.altKey);
+    if (!drop) return;
+    let clipId: string | null = null;
+    useScene.getState().apply((doc) => {
+      const result = addClip(doc, { target: drop.target, stylization: preset.stylization, start: drop.start, trackId: drop.trackId });
+      clipId = result.clipId;
+      return result.doc;
+    });
+    if (clipId) useUi.getState().selectClips([clipId]);
+  };
+
+  return (
+    <li>
+      <button
+        type="button"
+        className="preset-card"
+        aria-label={`${preset.label}: ${preset.description}`}
+        onPointerDown={onPointerDown}
+        onPointerMove={onPointerMove}
+        onPointerUp={onPointerUp}
+        onPointerCancel={() => {
+          if (drag.current) highlight(null);
+          drag.current = null;
+          if (ghost.current) ghost.current.style.display = 'none';
+        }}
+      >
+        <PresetIcon stylization={preset.stylization} />
+        <span className="preset-text">
+          <strong>{preset.label}</strong>
+          <small>{preset.description}</small>
+        </span>
+      </button>
+      <div ref={ghost} className="preset-ghost" aria-hidden="true">
+        <PresetIcon stylization={preset.stylization} /> {preset.label}
+      </div>
+    </li>
+  );
+}
+
+function addToSelection(stylization: Stylization): void {
+  const objectId = useUi.getState().selectedObjectIds[0];
+  const row = timelineRows(useScene.getState().doc).find((r) => r.target.kind === 'object' && r.id === objectId);
+  if (row) addPresetAtPlayhead(row, stylization);
+  else useUi.getState().setStatus('Drag a preset onto a row of the timeline, or select an object first.');
+}
+
+export function LibraryPanel() {
+  return (
+    <aside className="library" aria-label="Preset library">
+      <h2>Library</h2>
+      <ul>
+        {PRESETS.map((preset) => (
+          <PresetCard key={preset.stylization} preset={preset} />
+        ))}
+      </ul>
+      <p className="hint">Drag a preset onto a row of the timeline, or click it to add it to the selected object.</p>
+    </aside>
+  );
+}

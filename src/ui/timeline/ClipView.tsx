@@ -1,0 +1,126 @@
+// One clip on a track lane: click to select (shift adds), drag the body to move (across tracks
+// of the same stylization too), drag an edge to trim. Snaps unless Alt is held. A drag previews
+// live and is one undo step; a drop that would overlap is refused and shown in red.
+import { memo, useRef, useState, type PointerEvent as ReactPointerEvent } from 'react';
+import { presetInfo } from '../../engine/presets';
+import type { Clip, Track } from '../../engine/schema';
+import { moveClips, trimClip } from '../../store/edits';
+import { usePlayback } from '../../store/playback';
+import { useScene } from '../../store/scene-store';
+import { snapCandidates, snapSpan, snapTime } from '../../store/snap';
+import { useUi } from '../../store/ui-store';
+import { SNAP_PX, TRIM_HANDLE_PX } from './geometry';
+
+type Mode = 'move' | 'trim-start' | 'trim-end';
+
+interface DragState {
+  mode: Mode;
+  pointerX: number;
+  clipIds: string[];
+  start: number;
+  duration: number;
+  moved: boolean;
+}
+
+export function clipLabel(track: Track, clip: Clip): string {
+  return `${presetInfo(track.stylization).label} ${clip.direction === 'forward' ? '»' : '«'}`;
+}
+
+const OVERLAP_MESSAGE = 'Clips in one track can’t overlap: the drop was refused.';
+
+interface Props {
+  track: Track;
+  clip: Clip;
+  zoom: number;
+  selected: boolean;
+}
+
+export const ClipView = memo(function ClipView({ track, clip, zoom, selected }: Props) {
+  const drag = useRef<DragState | null>(null);
+  const [refused, setRefused] = useState<{ start: number; duration: number } | null>(null);
+
+  const onPointerDown = (event: ReactPointerEvent<HTMLDivElement>) => {
+    if (event.button !== 0) return;
+    event.stopPropagation();
+    const ui = useUi.getState();
+    if (event.shiftKey) ui.selectClips([clip.id], true);
+    else if (!ui.selectedClipIds.includes(clip.id)) ui.selectClips([clip.id]);
+    const offset = event.clientX - event.currentTarget.getBoundingClientRect().left;
+    const width = clip.duration * zoom;
+    const mode: Mode = offset < TRIM_HANDLE_PX && width > 3 * TRIM_HANDLE_PX ? 'trim-start' : offset > width - TRIM_HANDLE_PX ? 'trim-end' : 'move';
+    const selectedIds = useUi.getState().selectedClipIds;
+    const clipIds = mode === 'move' && selectedIds.includes(clip.id) ? selectedIds : [clip.id];
+    drag.current = { mode, pointerX: event.clientX, clipIds, start: clip.start, duration: clip.duration, moved: false };
+    event.currentTarget.setPointerCapture(event.pointerId);
+    useScene.getState().beginGesture();
+  };
+
+  const onPointerMove = (event: ReactPointerEvent<HTMLDivElement>) => {
+    const state = drag.current;
+    if (!state) return;
+    const dx = event.clientX - state.pointerX;
+    if (!state.moved && Math.abs(dx) < 3) return;
+    state.moved = true;
+    const scene = useScene.getState();
+    const base = scene.gestureBase ?? scene.doc;
+    const { fps } = base.settings;
+    const snapping = !event.altKey;
+    const candidates = snapping ? snapCandidates(base, new Set(state.clipIds), usePlayback.getState().time) : [];
+    const threshold = snapping ? SNAP_PX / zoom : 0;
+    const raw = dx / zoom;
+    if (state.mode === 'move') {
+      const start = snapping ? snapSpan(state.start + raw, state.duration, candidates, threshold, fps).time : state.start + raw;
+      const delta = Math.max(start, 0) - state.start;
+      const overTrack = (document.elementFromPoint(event.clientX, event.clientY) as HTMLElement | null)?.closest<HTMLElement>('[data-track-id]')?.dataset.trackId;
+      const toTrack = state.clipIds.length === 1 ? overTrack : undefined;
+      const next = moveClips(base, state.clipIds, delta, toTrack);
+      scene.preview(() => next);
+      const isRefused = next === base && delta !== 0;
+      setRefused(isRefused ? { start: state.start + delta, duration: state.duration } : null);
+      useUi.getState().setStatus(isRefused ? OVERLAP_MESSAGE : null);
+    } else {
+      const edge = state.mode === 'trim-start' ? state.start : state.start + state.duration;
+      const time = snapping ? snapTime(edge + raw, candidates, threshold, fps).time : edge + raw;
+      scene.preview((doc) => trimClip(doc, clip.id, state.mode === 'trim-start' ? 'start' : 'end', time));
+    }
+  };
+
+  const finish = (commit: boolean) => {
+    if (!drag.current) return;
+    drag.current = null;
+    setRefused(null);
+    if (commit) useScene.getState().commitGesture();
+    else useScene.getState().cancelGesture();
+  };
+
+  const onKeyDown = (event: React.KeyboardEvent) => {
+    if (event.key === 'Escape' && drag.current) finish(false);
+  };
+
+  const label = clipLabel(track, clip);
+  return (
+    <>
+      <div
+        role="button"
+        tabIndex={0}
+        aria-label={label}
+        aria-pressed={selected}
+        data-clip-id={clip.id}
+        className={`clip clip-${track.stylization}${selected ? ' selected' : ''}${track.muted ? ' muted' : ''}`}
+        style={{ left: clip.start * zoom, width: Math.max(2, clip.duration * zoom) }}
+        title={`${label} · ${clip.start.toFixed(2)}–${(clip.start + clip.duration).toFixed(2)} s`}
+        onPointerDown={onPointerDown}
+        onPointerMove={onPointerMove}
+        onPointerUp={() => finish(true)}
+        onPointerCancel={() => finish(false)}
+        onLostPointerCapture={() => finish(true)}
+        onKeyDown={onKeyDown}
+      >
+        <span className="clip-label">{label}</span>
+      </div>
+      {refused && (
+        <div className="clip-refused" style={{ left: refused.start * zoom, width: refused.duration * zoom }} aria-hidden="true" />
+      )}
+    </>
+  );
+});

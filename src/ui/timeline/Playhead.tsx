@@ -1,0 +1,26 @@
+import { useEffect, useRef } from 'react';
+import { usePlayback } from '../../store/playback';
+import { useUi } from '../../store/ui-store';
+import { HEADER_WIDTH } from './geometry';
+
+/**
+ * The playhead line across ruler and lanes. It follows the playback store by subscription and
+ * moves itself by a transform, so scrubbing and playback render no React component.
+ */
+export function Playhead() {
+  const line = useRef<HTMLDivElement>(null);
+  useEffect(() => {
+    const place = () => {
+      const x = HEADER_WIDTH + usePlayback.getState().time * useUi.getState().zoom;
+      if (line.current) line.current.style.transform = `translateX(${x}px)`;
+    };
+    place();
+    const stopPlayback = usePlayback.subscribe(place);
+    const stopUi = useUi.subscribe(place);
+    return () => {
+      stopPlayback();
+      stopUi();
+    };
+  }, []);
+  return <div ref={line} className="playhead" aria-hidden="true" />;
+}

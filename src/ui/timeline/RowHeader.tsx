@@ -1,0 +1,102 @@
+import { useState } from 'react';
+import { PRESETS } from '../../engine/presets';
+import type { Stylization } from '../../engine/schema';
+import { addClip, renameGroup, renameObject, ungroup } from '../../store/edits';
+import { usePlayback } from '../../store/playback';
+import { useScene } from '../../store/scene-store';
+import { useUi } from '../../store/ui-store';
+import { PresetIcon } from '../library/PresetIcon';
+import type { TimelineRow } from './rows';
+
+/** Adds a preset clip to a row at the playhead, for people who do not drag. */
+export function addPresetAtPlayhead(row: TimelineRow, stylization: Stylization): void {
+  let clipId: string | null = null;
+  useScene.getState().apply((doc) => {
+    const result = addClip(doc, { target: row.target, stylization, start: usePlayback.getState().time });
+    clipId = result.clipId;
+    return result.doc;
+  });
+  if (clipId) useUi.getState().selectClips([clipId]);
+}
+
+interface Props {
+  row: TimelineRow;
+  collapsed: boolean;
+  selected: boolean;
+}
+
+export function RowHeader({ row, collapsed, selected }: Props) {
+  const [editing, setEditing] = useState(false);
+  const [menuOpen, setMenuOpen] = useState(false);
+  const isGroup = row.target.kind === 'group';
+  const commitName = (name: string) => {
+    setEditing(false);
+    useScene.getState().apply((doc) => (isGroup ? renameGroup(doc, row.id, name) : renameObject(doc, row.id, name)));
+  };
+  return (
+    <div className={`tl-header row-header${selected ? ' selected' : ''}`}>
+      <button
+        type="button"
+        className="twisty"
+        aria-expanded={!collapsed}
+        aria-label={`${collapsed ? 'Expand' : 'Collapse'} ${row.name}`}
+        onClick={() => useUi.getState().toggleRow(row.id)}
+      >
+        {collapsed ? '▸' : '▾'}
+      </button>
+      {editing ? (
+        <input
+          className="rename"
+          aria-label={`Rename ${row.name}`}
+          defaultValue={row.name}
+          autoFocus
+          onBlur={(event) => commitName(event.currentTarget.value)}
+          onKeyDown={(event) => {
+            if (event.key === 'Enter') commitName(event.currentTarget.value);
+            if (event.key === 'Escape') setEditing(false);
+          }}
+        />
+      ) : (
+        <>
+        {isGroup && <span className="group-badge">group</span>}
+        <span
+          className="row-name"
+          title={isGroup ? `Group: ${row.detail}. Double-click to rename` : 'Double-click to rename'}
+          onClick={(event) => !isGroup && useUi.getState().selectObject(row.id, event.shiftKey)}
+          onDoubleClick={() => setEditing(true)}
+        >
+          {row.name}
+        </span>
+        </>
+      )}
+      {isGroup && (
+        <button type="button" className="small" aria-label={`Ungroup ${row.name}`} title="Ungroup (removes the group's tracks)" onClick={() => useScene.getState().apply((doc) => ungroup(doc, row.id))}>
+          ⊟
+        </button>
+      )}
+      <div className="add-menu">
+        <button type="button" className="small" aria-label={`Add clip to ${row.name}`} aria-haspopup="menu" aria-expanded={menuOpen} onClick={() => setMenuOpen(!menuOpen)}>
+          +
+        </button>
+        {menuOpen && (
+          <ul role="menu" className="menu" onMouseLeave={() => setMenuOpen(false)}>
+            {PRESETS.map((preset) => (
+              <li key={preset.stylization} role="none">
+                <button
+                  type="button"
+                  role="menuitem"
+                  onClick={() => {
+                    setMenuOpen(false);
+                    addPresetAtPlayhead(row, preset.stylization);
+                  }}
+                >
+                  <PresetIcon stylization={preset.stylization} /> {preset.label}
+                </button>
+              </li>
+            ))}
+          </ul>
+        )}
+      </div>
+    </div>
+  );
+}

@@ -1,0 +1,85 @@
+import { useEffect, useRef, type KeyboardEvent, type PointerEvent } from 'react';
+import { usePlayback } from '../../store/playback';
+import { useScene } from '../../store/scene-store';
+import { formatTime } from './TimeReadout';
+import { HEADER_WIDTH, TAIL_SECONDS, timeAtClientX } from './geometry';
+
+interface Props {
+  zoom: number;
+  duration: number;
+  fps: number;
+}
+
+/** Seconds between labelled ticks, so labels stay about 60 px apart or more. */
+function tickStep(zoom: number): number {
+  return [0.1, 0.25, 0.5, 1, 2, 5, 10, 30, 60].find((step) => step * zoom >= 60) ?? 120;
+}
+
+/**
+ * The ruler: click or drag to scrub (to whole frames); as a slider it takes the arrow keys
+ * (a frame), Page Up/Down (a second), Home and End.
+ */
+export function TimeRuler({ zoom, duration, fps }: Props) {
+  const ruler = useRef<HTMLDivElement>(null);
+  const scrubbing = useRef(false);
+
+  useEffect(() => {
+    const update = () => {
+      const { time } = usePlayback.getState();
+      ruler.current?.setAttribute('aria-valuenow', time.toFixed(3));
+      ruler.current?.setAttribute('aria-valuetext', formatTime(time, useScene.getState().doc.settings.fps));
+    };
+    update();
+    return usePlayback.subscribe(update);
+  }, []);
+
+  const seek = (clientX: number) => {
+    const lane = ruler.current!.getBoundingClientRect().left + HEADER_WIDTH;
+    const time = Math.min(timeAtClientX(clientX, lane, zoom), duration);
+    usePlayback.getState().setTime(Math.round(time * fps) / fps);
+  };
+  const onPointerDown = (event: PointerEvent<HTMLDivElement>) => {
+    if (event.button !== 0) return;
+    scrubbing.current = true;
+    event.currentTarget.setPointerCapture(event.pointerId);
+    usePlayback.getState().setPlaying(false);
+    seek(event.clientX);
+  };
+  const onKeyDown = (event: KeyboardEvent<HTMLDivElement>) => {
+    const { time, setTime } = usePlayback.getState();
+    const frame = 1 / fps;
+    const moves: Record<string, number> = { ArrowLeft: time - frame, ArrowRight: time + frame, PageDown: time - 1, PageUp: time + 1, Home: 0, End: duration };
+    const next = moves[event.key];
+    if (next === undefined) return;
+    event.preventDefault();
+    event.stopPropagation();
+    setTime(Math.min(duration, Math.max(0, Math.round(next * fps) / fps)));
+  };
+
+  const step = tickStep(zoom);
+  const ticks = [];
+  for (let t = 0; t <= duration + TAIL_SECONDS + 1e-9; t += step) ticks.push(Number(t.toFixed(3)));
+  return (
+    <div
+      ref={ruler}
+      className="ruler"
+      role="slider"
+      tabIndex={0}
+      aria-label="Time"
+      aria-valuemin={0}
+      aria-valuemax={duration}
+      onPointerDown={onPointerDown}
+      onPointerMove={(event) => scrubbing.current && seek(event.clientX)}
+      onPointerUp={() => (scrubbing.current = false)}
+      onKeyDown={onKeyDown}
+    >
+      <div className="ruler-corner" />
+      {ticks.map((t) => (
+        <span key={t} className={`tick${t > duration ? ' past-end' : ''}`} style={{ left: HEADER_WIDTH + t * zoom }}>
+          {Number.isInteger(t) ? `${t}s` : t.toFixed(2).replace(/0$/, '')}
+        </span>
+      ))}
+      <div className="scene-end" style={{ left: HEADER_WIDTH + duration * zoom }} title="End of the scene" />
+    </div>
+  );
+}

@@ -1,0 +1,122 @@
+// The timeline sequencer (paper §4.1, Figure 1c): a row per object and per group with its tracks
+// of clips, a ruler to scrub, the playhead, zoom and marquee selection. It re-renders when the
+// document, the selection or the zoom change, never when the playhead moves.
+import { useMemo, useRef, useState, type PointerEvent, type WheelEvent } from 'react';
+import { useScene } from '../../store/scene-store';
+import { useUi } from '../../store/ui-store';
+import { TAIL_SECONDS, HEADER_WIDTH } from './geometry';
+import { Playhead } from './Playhead';
+import { RowHeader } from './RowHeader';
+import { timelineRows } from './rows';
+import { TimelineToolbar } from './TimelineToolbar';
+import { TimeRuler } from './TimeRuler';
+import { TrackLane } from './TrackLane';
+import { useTimelineShortcuts } from './useTimelineShortcuts';
+
+interface Marquee {
+  x0: number;
+  y0: number;
+  x1: number;
+  y1: number;
+  additive: boolean;
+  base: string[];
+}
+
+function clipsInRect(root: HTMLElement, m: Marquee): string[] {
+  const left = Math.min(m.x0, m.x1), right = Math.max(m.x0, m.x1);
+  const top = Math.min(m.y0, m.y1), bottom = Math.max(m.y0, m.y1);
+  return [...root.querySelectorAll<HTMLElement>('[data-clip-id]')]
+    .filter((el) => {
+      const r = el.getBoundingClientRect();
+      return r.right >= left && r.left <= right && r.bottom >= top && r.top <= bottom;
+    })
+    .map((el) => el.dataset.clipId!);
+}
+
+export function Timeline() {
+  const objects = useScene((state) => state.doc.objects);
+  const groups = useScene((state) => state.doc.groups);
+  const tracks = useScene((state) => state.doc.tracks);
+  const { duration, fps } = useScene((state) => state.doc.settings);
+  const zoom = useUi((state) => state.zoom);
+  const selectedClipIds = useUi((state) => state.selectedClipIds);
+  const selectedObjectIds = useUi((state) => state.selectedObjectIds);
+  const collapsed = useUi((state) => state.collapsedRows);
+  const rows = useMemo(() => timelineRows({ objects, groups, tracks }), [objects, groups, tracks]);
+  const body = useRef<HTMLDivElement>(null);
+  const [marquee, setMarquee] = useState<Marquee | null>(null);
+  useTimelineShortcuts();
+
+  const onWheel = (event: WheelEvent<HTMLDivElement>) => {
+    if (!event.ctrlKey) return;
+    event.preventDefault();
+    useUi.getState().setZoom(zoom * Math.exp(-event.deltaY * 0.002));
+  };
+
+  const onPointerDown = (event: PointerEvent<HTMLDivElement>) => {
+    const target = event.target as HTMLElement;
+    if (event.button !== 0 || !target.closest('[data-lane]') || target.closest('[data-clip-id]')) return;
+    event.currentTarget.setPointerCapture(event.pointerId);
+    const base = event.shiftKey ? useUi.getState().selectedClipIds : [];
+    setMarquee({ x0: event.clientX, y0: event.clientY, x1: event.clientX, y1: event.clientY, additive: event.shiftKey, base });
+    if (!event.shiftKey) useUi.getState().selectClips([]);
+  };
+  const onPointerMove = (event: PointerEvent<HTMLDivElement>) => {
+    if (!marquee || !body.current) return;
+    const next = { ...marquee, x1: event.clientX, y1: event.clientY };
+    setMarquee(next);
+    const hit = clipsInRect(body.current, next);
+    useUi.getState().selectClips([...new Set([...next.base, ...hit])]);
+  };
+
+  const width = HEADER_WIDTH + (duration + TAIL_SECONDS) * zoom;
+  return (
+    <section className="timeline" aria-label="Timeline">
+      <TimelineToolbar />
+      <div
+        className="tl-body"
+        ref={body}
+        onWheel={onWheel}
+        onPointerDown={onPointerDown}
+        onPointerMove={onPointerMove}
+        onPointerUp={() => setMarquee(null)}
+      >
+        <div className="tl-content" style={{ width }}>
+          <TimeRuler zoom={zoom} duration={duration} fps={fps} />
+          {rows.map((row) => {
+            const isCollapsed = Boolean(collapsed[row.id]);
+            return (
+              <div key={`${row.target.kind}:${row.id}`} className={`tl-group ${row.target.kind}-group`}>
+                <div className="tl-row object-row" data-drop-row={row.id} data-target-kind={row.target.kind}>
+                  <RowHeader row={row} collapsed={isCollapsed} selected={row.target.kind === 'object' && selectedObjectIds.includes(row.id)} />
+                  <div className="tl-lane summary" data-lane>
+                    {isCollapsed &&
+                      row.tracks.flatMap((track) =>
+                        track.clips.map((clip) => (
+                          <div key={clip.id} className={`clip-summary clip-${track.stylization}`} style={{ left: clip.start * zoom, width: clip.duration * zoom }} />
+                        )),
+                      )}
+                  </div>
+                </div>
+                {!isCollapsed &&
+                  row.tracks.map((track) => <TrackLane key={track.id} row={row} track={track} zoom={zoom} selectedClipIds={selectedClipIds} />)}
+              </div>
+            );
+          })}
+          <Playhead />
+        </div>
+      </div>
+      {marquee && (
+        <div
+          className="marquee"
+          style={{
+            left: Math.min(marquee.x0, marquee.x1),
+            top: Math.min(marquee.y0, marquee.y1),
+            width: Math.abs(marquee.x1 - marquee.x0),
+            height: Math.abs(marquee.y1 - marquee.y0),
+          }}
+        />
+      )}
+    </section>
+  );
+}

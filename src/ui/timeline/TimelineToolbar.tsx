@@ -1,0 +1,85 @@
+import { useState } from 'react';
+import { setSceneDuration, MAX_SCENE_SECONDS } from '../../store/edits';
+import { usePlayback } from '../../store/playback';
+import { useScene } from '../../store/scene-store';
+import { MAX_ZOOM, MIN_ZOOM, useUi } from '../../store/ui-store';
+import {
+  copySelectedClips, deleteSelectedClips, duplicateSelectedClips, groupSelectedObjects, jumpToStart, pasteClipsAtPlayhead,
+  reverseSelectedClips, stepFrames,
+} from './commands';
+import { TimeReadout } from './TimeReadout';
+
+function DurationField() {
+  const duration = useScene((state) => state.doc.settings.duration);
+  const [text, setText] = useState<string | null>(null);
+  const [error, setError] = useState<string | null>(null);
+  const commit = () => {
+    if (text === null) return;
+    const seconds = Number(text);
+    if (!Number.isFinite(seconds) || seconds <= 0 || seconds > MAX_SCENE_SECONDS) {
+      setError(`Enter a number of seconds from 0.1 to ${MAX_SCENE_SECONDS}`);
+      return;
+    }
+    setError(null);
+    setText(null);
+    useScene.getState().apply((doc) => setSceneDuration(doc, seconds));
+  };
+  return (
+    <label className="duration-field">
+      Scene duration
+      <input
+        type="text"
+        inputMode="decimal"
+        size={5}
+        aria-invalid={error ? true : undefined}
+        value={text ?? String(duration)}
+        onChange={(event) => setText(event.currentTarget.value)}
+        onBlur={commit}
+        onKeyDown={(event) => {
+          if (event.key === 'Enter') commit();
+          if (event.key === 'Escape') {
+            setText(null);
+            setError(null);
+          }
+        }}
+      />
+      s
+      {error && <span role="alert" className="field-error">{error}</span>}
+    </label>
+  );
+}
+
+export function TimelineToolbar() {
+  const playing = usePlayback((state) => state.playing);
+  const loop = usePlayback((state) => state.loop);
+  const zoom = useUi((state) => state.zoom);
+  const hasClips = useUi((state) => state.selectedClipIds.length > 0);
+  const canGroup = useUi((state) => state.selectedObjectIds.length > 1);
+  const canPaste = useUi((state) => state.clipboard.length > 0);
+  const status = useUi((state) => state.status);
+  return (
+    <div className="tl-toolbar" role="toolbar" aria-label="Timeline">
+      <button type="button" onClick={jumpToStart} aria-label="Jump to start" title="Jump to start (Home)">|◂</button>
+      <button type="button" onClick={() => stepFrames(-1)} aria-label="Previous frame" title="Previous frame (←)">◂</button>
+      <button type="button" className="play" onClick={() => usePlayback.getState().toggle()} aria-label={playing ? 'Pause' : 'Play'} title="Play / pause (Space)">
+        {playing ? '❚❚' : '▶'}
+      </button>
+      <button type="button" onClick={() => stepFrames(1)} aria-label="Next frame" title="Next frame (→)">▸</button>
+      <button type="button" aria-pressed={loop} aria-label="Loop" title="Loop playback" onClick={() => usePlayback.getState().setLoop(!loop)}>⟲</button>
+      <TimeReadout />
+      <DurationField />
+      <span className="tl-sep" />
+      <button type="button" disabled={!hasClips} onClick={reverseSelectedClips} title="Toggle Clip Direction » / «">Reverse</button>
+      <button type="button" disabled={!hasClips} onClick={duplicateSelectedClips} title="Duplicate (Ctrl+D)">Duplicate</button>
+      <button type="button" disabled={!hasClips} onClick={copySelectedClips} title="Copy (Ctrl+C)">Copy</button>
+      <button type="button" disabled={!canPaste} onClick={pasteClipsAtPlayhead} title="Paste at the playhead (Ctrl+V)">Paste</button>
+      <button type="button" disabled={!hasClips} onClick={deleteSelectedClips} title="Delete (Del)">Delete</button>
+      <button type="button" disabled={!canGroup} onClick={groupSelectedObjects} title="Group the selected objects (shift-click to select several)">Group</button>
+      <span className="tl-status" role="status" aria-live="polite">{status}</span>
+      <label className="zoom">
+        Zoom
+        <input type="range" min={MIN_ZOOM} max={MAX_ZOOM} value={zoom} onChange={(event) => useUi.getState().setZoom(Number(event.currentTarget.value))} />
+      </label>
+    </div>
+  );
+}

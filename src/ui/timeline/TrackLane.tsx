@@ -1,0 +1,44 @@
+import { memo } from 'react';
+import { presetInfo } from '../../engine/presets';
+import type { Track } from '../../engine/schema';
+import { deleteTrack, setTrackMuted } from '../../store/edits';
+import { useScene } from '../../store/scene-store';
+import { ClipView } from './ClipView';
+import type { TimelineRow } from './rows';
+
+interface Props {
+  row: TimelineRow;
+  track: Track;
+  zoom: number;
+  selectedClipIds: readonly string[];
+}
+
+/** One track: its header (stylization, mute, remove) and its lane of clips. */
+export const TrackLane = memo(function TrackLane({ row, track, zoom, selectedClipIds }: Props) {
+  const label = presetInfo(track.stylization).label;
+  return (
+    <div className={`tl-row track-row${track.muted ? ' muted' : ''}`} data-drop-row={row.id} data-target-kind={row.target.kind} data-track-id={track.id}>
+      <div className="tl-header track-header">
+        <span className="track-name">{label}</span>
+        <button
+          type="button"
+          className="small"
+          aria-pressed={track.muted}
+          aria-label={`Mute ${label} track of ${row.name}`}
+          title={track.muted ? 'Unmute' : 'Mute'}
+          onClick={() => useScene.getState().apply((doc) => setTrackMuted(doc, track.id, !track.muted))}
+        >
+          M
+        </button>
+        <button type="button" className="small" aria-label={`Remove ${label} track of ${row.name}`} title="Remove track" onClick={() => useScene.getState().apply((doc) => deleteTrack(doc, track.id))}>
+          ×
+        </button>
+      </div>
+      <div className="tl-lane" data-lane>
+        {track.clips.map((clip) => (
+          <ClipView key={clip.id} track={track} clip={clip} zoom={zoom} selected={selectedClipIds.includes(clip.id)} />
+        ))}
+      </div>
+    </div>
+  );
+});
