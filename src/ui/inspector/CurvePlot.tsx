@@ -1,0 +1,53 @@
+// paper §4.2.1, Figure 5: the Animation Curve, progress over a clip's local time, sampled from
+// the same packed curve the engine evaluates.
+import { useMemo } from 'react';
+import { evaluateCurve, packCurve } from '../../engine/curve';
+import type { Clip, CurvePoint } from '../../engine/schema';
+
+const WIDTH = 220;
+const HEIGHT = 120;
+const PAD = { left: 22, right: 8, top: 8, bottom: 18 };
+const SAMPLES = 96;
+
+export function curvePath(points: readonly CurvePoint[]): { d: string; low: number; high: number } {
+  const packed = packCurve(points);
+  const values = Array.from({ length: SAMPLES + 1 }, (_, i) => evaluateCurve(packed, i / SAMPLES));
+  // Speeds above 1 overshoot; keep 0 and 1 in view and widen the range to fit the rest.
+  const low = Math.min(0, ...values);
+  const high = Math.max(1, ...values);
+  const x = (t: number) => PAD.left + t * (WIDTH - PAD.left - PAD.right);
+  const y = (v: number) => PAD.top + ((high - v) / (high - low)) * (HEIGHT - PAD.top - PAD.bottom);
+  const d = values.map((v, i) => `${i === 0 ? 'M' : 'L'}${x(i / SAMPLES).toFixed(2)} ${y(v).toFixed(2)}`).join(' ');
+  return { d, low, high };
+}
+
+export function CurvePlot({ points, direction }: { points: readonly CurvePoint[]; direction: Clip['direction'] }) {
+  const { d, low, high } = useMemo(() => curvePath(points), [points]);
+  const reverse = direction === 'reverse';
+  const innerW = WIDTH - PAD.left - PAD.right;
+  const innerH = HEIGHT - PAD.top - PAD.bottom;
+  const y = (v: number) => PAD.top + ((high - v) / (high - low)) * innerH;
+  const arrowY = HEIGHT - 5;
+  return (
+    <figure className="curve-plot">
+      <svg width={WIDTH} height={HEIGHT} viewBox={`0 0 ${WIDTH} ${HEIGHT}`} role="img" data-direction={direction}>
+        <title>Progress over local time</title>
+        <rect className="curve-frame" x={PAD.left} y={PAD.top} width={innerW} height={innerH} />
+        <line className="curve-grid" x1={PAD.left} x2={PAD.left + innerW} y1={y(1)} y2={y(1)} />
+        <line className="curve-grid" x1={PAD.left} x2={PAD.left + innerW} y1={y(0)} y2={y(0)} />
+        <text className="curve-tick" x={PAD.left - 4} y={y(1) + 3} textAnchor="end">1</text>
+        <text className="curve-tick" x={PAD.left - 4} y={y(0) + 3} textAnchor="end">0</text>
+        <path className="curve-line" d={d} data-testid="curve-path" aria-label="Animation curve" />
+        {/* The direction local time runs in: reverse plays the curve from its end back to its start. */}
+        <line className="curve-arrow" x1={PAD.left + 30} x2={PAD.left + innerW - 30} y1={arrowY} y2={arrowY} />
+        <path
+          className="curve-arrowhead"
+          d={reverse ? `M${PAD.left + 30} ${arrowY} l6 -3.5 v7 z` : `M${PAD.left + innerW - 30} ${arrowY} l-6 -3.5 v7 z`}
+        />
+      </svg>
+      <figcaption>
+        Progress over local time · {reverse ? 'plays in reverse «' : 'plays forward »'}
+      </figcaption>
+    </figure>
+  );
+}

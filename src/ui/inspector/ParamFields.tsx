@@ -1,0 +1,206 @@
+// The inspector's controls. Each has visible label text tied to its input, so every input is
+// reachable by its label; errors sit right below the field as an alert.
+import { useEffect, useId, useRef, type ReactNode } from 'react';
+import type { SceneDoc, Vec3 } from '../../engine/schema';
+import { useScene } from '../../store/scene-store';
+import type { Range } from './ranges';
+import { useNumberEntry, type CommitNumber } from './useNumberEntry';
+
+function FieldError({ id, message }: { id: string; message: string | null }) {
+  if (!message) return null;
+  return (
+    <p id={id} className="field-error" role="alert">
+      {message}
+    </p>
+  );
+}
+
+function Unit({ unit }: { unit?: string | undefined }) {
+  return unit ? <span className="unit" aria-hidden="true">{unit}</span> : null;
+}
+
+interface NumberFieldProps {
+  label: string;
+  value: number;
+  range: Range;
+  unit?: string;
+  onCommit: CommitNumber;
+}
+
+export function NumberField({ label, value, range, unit, onCommit }: NumberFieldProps) {
+  const id = useId();
+  const { error, inputProps } = useNumberEntry(value, range, onCommit);
+  return (
+    <div className="field">
+      <label htmlFor={id}>{label}</label>
+      <span className="entry">
+        <input id={id} className="number" {...inputProps} aria-describedby={error ? `${id}-error` : undefined} />
+        <Unit unit={unit} />
+      </span>
+      <FieldError id={`${id}-error`} message={error} />
+    </div>
+  );
+}
+
+const AXIS_NAMES = ['X', 'Y', 'Z'] as const;
+
+interface Vec3FieldProps {
+  label: string;
+  value: Vec3;
+  range: Range;
+  unit?: string;
+  onCommit(value: Vec3): void;
+}
+
+/** Three typed entries labelled e.g. "End Scale X"; their errors go below the row. */
+export function Vec3Field({ label, value, range, unit, onCommit }: Vec3FieldProps) {
+  const id = useId();
+  const commitAxis = (axis: number) => (component: number) => {
+    const next = [...value] as Vec3;
+    next[axis] = component;
+    onCommit(next);
+  };
+  const entries = [
+    useNumberEntry(value[0], range, commitAxis(0)),
+    useNumberEntry(value[1], range, commitAxis(1)),
+    useNumberEntry(value[2], range, commitAxis(2)),
+  ];
+  return (
+    <fieldset className="field vec3">
+      <legend>
+        {label}
+        {unit ? <span className="unit"> ({unit})</span> : null}
+      </legend>
+      <div className="vec3-row">
+        {entries.map(({ error, inputProps }, axis) => (
+          <label key={axis} className="axis">
+            <span aria-hidden="true">{AXIS_NAMES[axis]}</span>
+            <input
+              className="number"
+              {...inputProps}
+              aria-label={`${label} ${AXIS_NAMES[axis]}`}
+              aria-describedby={error ? `${id}-error-${axis}` : undefined}
+            />
+          </label>
+        ))}
+      </div>
+      {entries.map(({ error }, axis) => (
+        <FieldError key={axis} id={`${id}-error-${axis}`} message={error} />
+      ))}
+    </fieldset>
+  );
+}
+
+interface SliderFieldProps {
+  label: string;
+  value: number;
+  range: Range;
+  step: number;
+  unit?: string;
+  /** The document with the value set; previewed while dragging, applied once on release. */
+  edit(doc: SceneDoc, value: number): SceneDoc;
+}
+
+/**
+ * A slider with a typed entry beside it. A drag is one undo step that previews live; a key press
+ * on the slider is a step of its own. The visible label names the typed entry; the slider is
+ * named by its title so that a label lookup finds one input.
+ */
+export function SliderField({ label, value, range, step, unit, edit }: SliderFieldProps) {
+  const id = useId();
+  const dragging = useRef(false);
+  const { error, inputProps } = useNumberEntry(value, range, (v) => useScene.getState().apply((doc) => edit(doc, v)));
+
+  // Stable, so the window listeners can be removed again.
+  const endDrag = useRef(() => {
+    window.removeEventListener('pointerup', endDrag.current);
+    window.removeEventListener('pointercancel', endDrag.current);
+    if (!dragging.current) return;
+    dragging.current = false;
+    useScene.getState().commitGesture();
+  });
+  const startDrag = () => {
+    dragging.current = true;
+    useScene.getState().beginGesture();
+    // The release can happen outside the slider.
+    window.addEventListener('pointerup', endDrag.current);
+    window.addEventListener('pointercancel', endDrag.current);
+  };
+  useEffect(() => () => endDrag.current(), []);
+  const onSlide = (v: number) => {
+    const store = useScene.getState();
+    if (dragging.current) store.preview((doc) => edit(doc, v));
+    else store.apply((doc) => edit(doc, v));
+  };
+
+  return (
+    <div className="field slider-field">
+      <label htmlFor={id}>{label}</label>
+      <span className="entry">
+        <input
+          type="range"
+          title={label}
+          min={range.min}
+          max={range.max}
+          step={step}
+          value={value}
+          onPointerDown={startDrag}
+          onChange={(event) => onSlide(Number(event.currentTarget.value))}
+        />
+        <input id={id} className="number" {...inputProps} aria-describedby={error ? `${id}-error` : undefined} />
+        <Unit unit={unit} />
+      </span>
+      <FieldError id={`${id}-error`} message={error} />
+    </div>
+  );
+}
+
+export interface Option<T extends string> {
+  value: T;
+  label: string;
+}
+
+interface SelectFieldProps<T extends string> {
+  label: string;
+  value: T;
+  options: readonly Option<T>[];
+  disabled?: boolean;
+  onChange(value: T): void;
+}
+
+export function SelectField<T extends string>({ label, value, options, disabled, onChange }: SelectFieldProps<T>) {
+  const id = useId();
+  const known = options.some((o) => o.value === value);
+  return (
+    <div className="field">
+      <label htmlFor={id}>{label}</label>
+      <select id={id} value={value} disabled={disabled} onChange={(event) => onChange(event.currentTarget.value as T)}>
+        {!known && <option value={value} disabled>(missing)</option>}
+        {options.map((o) => (
+          <option key={o.value} value={o.value}>
+            {o.label}
+          </option>
+        ))}
+      </select>
+    </div>
+  );
+}
+
+export function CheckboxField({ label, checked, onChange }: { label: string; checked: boolean; onChange(checked: boolean): void }) {
+  return (
+    <label className="field checkbox">
+      <input type="checkbox" checked={checked} onChange={(event) => onChange(event.currentTarget.checked)} />
+      {label}
+    </label>
+  );
+}
+
+export function Section({ title, children }: { title: string; children: ReactNode }) {
+  const id = useId();
+  return (
+    <section className="inspector-section" aria-labelledby={id}>
+      <h3 id={id}>{title}</h3>
+      {children}
+    </section>
+  );
+}

@@ -1,0 +1,56 @@
+// Numeric ranges of the inspector's fields, read from the zod schemas that validate documents so
+// the two never disagree. Timing ranges come from the clip schema (a clip lasts at least a frame).
+import { z } from 'zod';
+import { clipSchema, easingSchema, PARAM_SCHEMAS, type Stylization } from '../../engine/schema';
+
+export interface Range {
+  min: number;
+  max: number;
+}
+
+const UNBOUNDED: Range = { min: -Infinity, max: Infinity };
+
+/** The range of a number schema, or of a tuple's first item, looking through defaults. */
+export function rangeOf(schema: z.ZodType): Range {
+  let inner: z.ZodType = schema;
+  while (inner instanceof z.ZodDefault || inner instanceof z.ZodOptional) inner = inner.unwrap() as z.ZodType;
+  if (inner instanceof z.ZodTuple) inner = inner.def.items[0] as z.ZodType;
+  if (!(inner instanceof z.ZodNumber)) return UNBOUNDED;
+  return { min: inner.minValue ?? -Infinity, max: inner.maxValue ?? Infinity };
+}
+
+/** The range of a clip parameter (each component, for a vector). */
+export function paramRange(stylization: Stylization, key: string): Range {
+  const shape = PARAM_SCHEMAS[stylization].shape as Record<string, z.ZodType>;
+  const field = shape[key];
+  return field ? rangeOf(field) : UNBOUNDED;
+}
+
+export const SPEED_RANGE = rangeOf(easingSchema.shape.startSpeed);
+export const START_RANGE = rangeOf(clipSchema.shape.start);
+
+/** Duration: one frame (rounded up to a millisecond, so the message's number is itself valid) up to the schema's maximum. */
+export function durationRange(fps: number): Range {
+  return { min: Math.ceil(1000 / fps) / 1000, max: rangeOf(clipSchema.shape.duration).max };
+}
+
+/** How numbers appear in fields: at most three decimals, no "-0". */
+export function formatNumber(value: number): string {
+  const rounded = Number(value.toFixed(3));
+  return String(Object.is(rounded, -0) ? 0 : rounded);
+}
+
+export function rangeMessage({ min, max }: Range): string {
+  if (Number.isFinite(min) && Number.isFinite(max)) return `Enter a number from ${formatNumber(min)} to ${formatNumber(max)}`;
+  if (Number.isFinite(min)) return `Enter a number of at least ${formatNumber(min)}`;
+  if (Number.isFinite(max)) return `Enter a number of at most ${formatNumber(max)}`;
+  return 'Enter a number';
+}
+
+/** The typed number, or null when the text is not a finite number. */
+export function parseNumber(text: string): number | null {
+  const trimmed = text.trim().replace(/^\u2212/, '-');
+  if (trimmed === '') return null;
+  const value = Number(trimmed);
+  return Number.isFinite(value) ? value : null;
+}
