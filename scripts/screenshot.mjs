@@ -4,18 +4,18 @@ import { spawn } from 'node:child_process';
 import { chromium } from '@playwright/test';
 
 const port = 4391;
-const server = spawn('npx', ['vite', 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort'], { stdio: 'ignore' });
+const server = spawn('node_modules/.bin/vite', ['preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'], { stdio: 'ignore' });
 try {
   await new Promise((resolve) => setTimeout(resolve, 2500));
   const browser = await chromium.launch({
     executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
     args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--no-sandbox'],
   });
-  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
   await page.goto(`http://127.0.0.1:${port}/`);
   await page.waitForTimeout(3000);
   await page.getByRole('slider', { name: 'Time' }).fill(process.env.SHOT_TIME ?? '1.3');
-  await page.getByRole('button', { name: /Ball/ }).first().click();
+  await page.getByRole('button', { name: 'Bend »' }).click();
   await page.waitForTimeout(1000);
   await page.screenshot({ path: 'docs/screenshot.png' });
   await browser.close();

@@ -67,8 +67,23 @@ export async function waitForColour(page: Page, colour: ColourClass, minimum = 2
   }
 }
 
-export async function setTime(page: Page, seconds: number): Promise<void> {
-  await page.getByRole('slider', { name: 'Time' }).fill(String(seconds));
+/** The timeline lane's left edge (time 0) in page pixels and its zoom (pixels per second). */
+export async function laneGeometry(page: Page): Promise<{ left: number; zoom: number }> {
+  const ruler = (await page.getByRole('slider', { name: 'Time' }).boundingBox())!;
+  const zoom = Number(await page.getByRole('slider', { name: 'Zoom' }).inputValue());
+  return { left: ruler.x + 210 - (await page.locator('.tl-body').evaluate((el) => el.scrollLeft)), zoom };
+}
+
+/** Scrubs to `seconds` (a whole frame at `fps`) by clicking the timeline's ruler there, as a person does. */
+export async function setTime(page: Page, seconds: number, fps = 30): Promise<void> {
+  if (Math.abs(seconds * fps - Math.round(seconds * fps)) > 1e-6) throw new Error(`${seconds} s is not a whole frame at ${fps} fps`);
+  const { left, zoom } = await laneGeometry(page);
+  const ruler = (await page.getByRole('slider', { name: 'Time' }).boundingBox())!;
+  await page.mouse.click(left + seconds * zoom, ruler.y + ruler.height / 2);
+  await page.waitForFunction(
+    (t) => Math.abs(Number(document.querySelector('[role="slider"][aria-label="Time"]')?.getAttribute('aria-valuenow')) - t) < 1e-3,
+    seconds,
+  );
   await nextFrames(page, 3);
 }
 

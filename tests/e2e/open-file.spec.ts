@@ -33,9 +33,9 @@ test('a valid file replaces the scene, and undo brings the old one back', async 
   moved.tracks = moved.tracks.filter((t: { target: { id: string } }) => t.target.id !== 'fish');
   await openFile(page, 'ball-only.json', JSON.stringify(moved));
   await expect(page.getByText('Ball only')).toBeVisible();
-  await expect(page.getByRole('button', { name: /Fish/ })).toHaveCount(0);
+  await expect(page.getByRole('complementary', { name: 'Objects' }).getByRole('button', { name: /Fish/ })).toHaveCount(0);
 
   await page.getByRole('button', { name: 'Undo' }).click();
   await expect(page.getByText('Bouncing ball')).toBeVisible();
-  await expect(page.getByRole('button', { name: /Fish/ })).toHaveCount(1);
+  await expect(page.getByRole('complementary', { name: 'Objects' }).getByRole('button', { name: /Fish/ })).toHaveCount(1);
 });

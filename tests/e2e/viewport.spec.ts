@@ -48,7 +48,7 @@ test('clicking the ball selects it, clicking empty sky clears the selection', as
   const box = (await canvas.boundingBox())!;
   await page.mouse.click(box.x + ball.x, box.y + ball.y);
   await expect(page.getByTestId('selection')).toHaveText('Selected: Ball');
-  await expect(page.getByRole('button', { name: /Ball/ })).toHaveAttribute('aria-pressed', 'true');
+  await expect(page.getByRole('complementary', { name: 'Objects' }).getByRole('button', { name: /Ball/ })).toHaveAttribute('aria-pressed', 'true');
 
   await page.mouse.click(box.x + box.width - 20, box.y + 20);
   await expect(page.getByTestId('selection')).toHaveText('Nothing selected');
