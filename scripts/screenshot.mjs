@@ -14,7 +14,10 @@ try {
   const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
   await page.goto(`http://127.0.0.1:${port}/`);
   await page.waitForTimeout(3000);
-  await page.getByRole('slider', { name: 'Time' }).fill(process.env.SHOT_TIME ?? '1.3');
+  const ruler = await page.getByRole('slider', { name: 'Time' }).boundingBox();
+  const zoom = Number(await page.getByRole('slider', { name: 'Zoom' }).inputValue());
+  // The ruler's lane starts after the 210 px row headers.
+  await page.mouse.click(ruler.x + 210 + Number(process.env.SHOT_TIME ?? 1.3) * zoom, ruler.y + ruler.height / 2);
   await page.getByRole('button', { name: 'Bend »' }).click();
   await page.waitForTimeout(1000);
   await page.screenshot({ path: 'docs/screenshot.png' });
