@@ -7,6 +7,7 @@ import type { SceneDoc } from '../src/engine/schema';
 import { loadDemoScene } from '../src/io/demo';
 import { parseScene } from '../src/io/restore';
 import { stressSceneInput } from '../tests/fixtures/stress-scene';
+import { mulberry32 } from '../tests/unit/helpers/random';
 
 interface Figure { median: number; min: number; max: number }
 
@@ -58,15 +59,6 @@ function bakeToMixer(doc: SceneDoc): AnimationMixer {
   const mixer = new AnimationMixer(root);
   mixer.clipAction(new AnimationClip('baked', duration, tracks)).play();
   return mixer;
-}
-
-function mulberry32(seed: number) {
-  return () => {
-    seed = (seed + 0x6d2b79f5) | 0;
-    let t = Math.imul(seed ^ (seed >>> 15), 1 | seed);
-    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
 }
 
 const demo = loadDemoScene();

@@ -205,7 +205,7 @@ test('zoom with ctrl+wheel, transport buttons and the scene duration field', asy
   const field = page.getByLabel('Scene duration');
   await field.fill('abc');
   await field.press('Enter');
-  await expect(page.getByText('Enter a number of seconds')).toBeVisible();
+  await expect(page.getByText('Enter a number from 0.1 to 3600')).toBeVisible();
   await expect(readout).toContainText('/ 4.00 s');
   await field.fill('6');
   await field.press('Enter');

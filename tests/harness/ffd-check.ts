@@ -8,19 +8,11 @@ import {
 import { deformVertex, LATTICE_FLOATS, type LatticeBox } from '../../src/engine/ffd';
 import { FFD_FUNCTIONS_GLSL, FFD_UNIFORMS_GLSL } from '../../src/shaders/ffd.glsl';
 import { createFfdUniforms } from '../../src/ui/viewport/ffd-material';
+import { mulberry32 } from '../unit/helpers/random';
 
 const SIDE = 32;
 const COUNT = SIDE * SIDE;
 const seed = Number(new URLSearchParams(location.search).get('seed') ?? '1');
-
-function mulberry32(a: number) {
-  return () => {
-    a = (a + 0x6d2b79f5) | 0;
-    let t = Math.imul(a ^ (a >>> 15), 1 | a);
-    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 const random = mulberry32(seed);
 const box: LatticeBox = { min: [-0.6, -0.3, -0.15], max: [0.6, 0.3, 0.15] };

@@ -9,7 +9,7 @@ import { useScene } from '../../store/scene-store';
 import { patchEasing } from './clip-edits';
 import { CurvePlot } from './CurvePlot';
 import { Section, SelectField, SliderField, type Option } from './ParamFields';
-import { SPEED_RANGE } from './ranges';
+import { SPEED_RANGE } from '../fields/ranges';
 
 const EASING_OPTIONS: readonly Option<EasingMode>[] = [
   { value: 'slowInSlowOut', label: 'Slow-in & Slow-out' },

@@ -1,6 +1,7 @@
 // The Inspector: the selected clip's parameters (paper §4.2, Figure 2) or the selected object's.
 // It re-renders on document and selection changes only, never on playhead moves.
-import type { SceneDoc, Track } from '../../engine/schema';
+import type { SceneDoc } from '../../engine/schema';
+import { targetName } from '../timeline/rows';
 import { presetInfo } from '../../engine/presets';
 import { findClip, type ClipLocation } from '../../store/edits';
 import { useScene } from '../../store/scene-store';
@@ -10,13 +11,8 @@ import { applyTiming } from './clip-edits';
 import { CommonSection } from './CommonSection';
 import { ObjectSection } from './ObjectSection';
 import { NumberField, Section } from './ParamFields';
-import { durationRange, START_RANGE } from './ranges';
+import { durationRange, START_RANGE } from '../fields/ranges';
 import { StylizationSection } from './StylizationSection';
-
-function targetName(doc: SceneDoc, target: Track['target']): string {
-  const named = target.kind === 'object' ? doc.objects.find((o) => o.id === target.id) : doc.groups.find((g) => g.id === target.id);
-  return named?.name || target.id;
-}
 
 function ClipInspector({ doc, location }: { doc: SceneDoc; location: ClipLocation }) {
   const { track, clip } = location;

@@ -3,8 +3,8 @@
 import { useEffect, useId, useRef, type ReactNode } from 'react';
 import type { SceneDoc, Vec3 } from '../../engine/schema';
 import { useScene } from '../../store/scene-store';
-import type { Range } from './ranges';
-import { useNumberEntry, type CommitNumber } from './useNumberEntry';
+import type { Range } from '../fields/ranges';
+import { useNumberEntry, type CommitNumber } from '../fields/useNumberEntry';
 
 function FieldError({ id, message }: { id: string; message: string | null }) {
   if (!message) return null;

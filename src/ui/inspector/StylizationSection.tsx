@@ -3,7 +3,7 @@ import { AXES, CENTERS, type Axis, type BendParams, type Center, type Clip, type
 import { presetInfo } from '../../engine/presets';
 import { applyParams, patchParams } from './clip-edits';
 import { CheckboxField, Section, SelectField, SliderField, Vec3Field, type Option } from './ParamFields';
-import { paramRange } from './ranges';
+import { paramRange } from '../fields/ranges';
 
 const CENTER_LABELS: Record<Center, string> = { topCenter: 'Top Center', center: 'Center', bottomCenter: 'Bottom Center', freeform: 'Freeform' };
 const CENTER_OPTIONS: readonly Option<Center>[] = CENTERS.map((value) => ({ value, label: CENTER_LABELS[value] }));

@@ -1,6 +1,7 @@
-import { useEffect, useRef } from 'react';
+import { useRef } from 'react';
 import { usePlayback } from '../../store/playback';
 import { useUi } from '../../store/ui-store';
+import { useStoreSubscription } from '../hooks/useStoreSubscription';
 import { HEADER_WIDTH } from './geometry';
 
 /**
@@ -9,18 +10,9 @@ import { HEADER_WIDTH } from './geometry';
  */
 export function Playhead() {
   const line = useRef<HTMLDivElement>(null);
-  useEffect(() => {
-    const place = () => {
-      const x = HEADER_WIDTH + usePlayback.getState().time * useUi.getState().zoom;
-      if (line.current) line.current.style.transform = `translateX(${x}px)`;
-    };
-    place();
-    const stopPlayback = usePlayback.subscribe(place);
-    const stopUi = useUi.subscribe(place);
-    return () => {
-      stopPlayback();
-      stopUi();
-    };
-  }, []);
+  useStoreSubscription(() => {
+    const x = HEADER_WIDTH + usePlayback.getState().time * useUi.getState().zoom;
+    if (line.current) line.current.style.transform = `translateX(${x}px)`;
+  }, [usePlayback, useUi]);
   return <div ref={line} className="playhead" aria-hidden="true" />;
 }

@@ -1,4 +1,5 @@
-import { useEffect, useRef } from 'react';
+import { useRef } from 'react';
+import { useStoreSubscription } from '../hooks/useStoreSubscription';
 import { usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
 
@@ -9,18 +10,9 @@ export function formatTime(seconds: number, fps: number): string {
 /** The time as seconds and frames; written by subscription, so playback re-renders nothing. */
 export function TimeReadout() {
   const output = useRef<HTMLOutputElement>(null);
-  useEffect(() => {
-    const update = () => {
-      const { settings } = useScene.getState().doc;
-      if (output.current) output.current.textContent = `${formatTime(usePlayback.getState().time, settings.fps)} / ${settings.duration.toFixed(2)} s`;
-    };
-    update();
-    const stopPlayback = usePlayback.subscribe(update);
-    const stopScene = useScene.subscribe(update);
-    return () => {
-      stopPlayback();
-      stopScene();
-    };
-  }, []);
+  useStoreSubscription(() => {
+    const { settings } = useScene.getState().doc;
+    if (output.current) output.current.textContent = `${formatTime(usePlayback.getState().time, settings.fps)} / ${settings.duration.toFixed(2)} s`;
+  }, [usePlayback, useScene]);
   return <output ref={output} className="time-readout" aria-label="Current time" />;
 }

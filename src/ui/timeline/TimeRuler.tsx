@@ -1,4 +1,5 @@
-import { useEffect, useRef, type KeyboardEvent, type PointerEvent } from 'react';
+import { useRef, type KeyboardEvent, type PointerEvent } from 'react';
+import { useStoreSubscription } from '../hooks/useStoreSubscription';
 import { usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
 import { formatTime } from './TimeReadout';
@@ -23,15 +24,11 @@ export function TimeRuler({ zoom, duration, fps }: Props) {
   const ruler = useRef<HTMLDivElement>(null);
   const scrubbing = useRef(false);
 
-  useEffect(() => {
-    const update = () => {
-      const { time } = usePlayback.getState();
-      ruler.current?.setAttribute('aria-valuenow', time.toFixed(3));
-      ruler.current?.setAttribute('aria-valuetext', formatTime(time, useScene.getState().doc.settings.fps));
-    };
-    update();
-    return usePlayback.subscribe(update);
-  }, []);
+  useStoreSubscription(() => {
+    const { time } = usePlayback.getState();
+    ruler.current?.setAttribute('aria-valuenow', time.toFixed(3));
+    ruler.current?.setAttribute('aria-valuetext', formatTime(time, useScene.getState().doc.settings.fps));
+  }, [usePlayback]);
 
   const seek = (clientX: number) => {
     const lane = ruler.current!.getBoundingClientRect().left + HEADER_WIDTH;

@@ -1,4 +1,3 @@
-import { useState } from 'react';
 import { setSceneDuration, MAX_SCENE_SECONDS } from '../../store/edits';
 import { usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
@@ -8,41 +7,19 @@ import {
   reverseSelectedClips, stepFrames,
 } from './commands';
 import { TimeReadout } from './TimeReadout';
+import { useNumberEntry } from '../fields/useNumberEntry';
+
+const SCENE_DURATION_RANGE = { min: 0.1, max: MAX_SCENE_SECONDS };
 
 function DurationField() {
   const duration = useScene((state) => state.doc.settings.duration);
-  const [text, setText] = useState<string | null>(null);
-  const [error, setError] = useState<string | null>(null);
-  const commit = () => {
-    if (text === null) return;
-    const seconds = Number(text);
-    if (!Number.isFinite(seconds) || seconds <= 0 || seconds > MAX_SCENE_SECONDS) {
-      setError(`Enter a number of seconds from 0.1 to ${MAX_SCENE_SECONDS}`);
-      return;
-    }
-    setError(null);
-    setText(null);
+  const { error, inputProps } = useNumberEntry(duration, SCENE_DURATION_RANGE, (seconds) => {
     useScene.getState().apply((doc) => setSceneDuration(doc, seconds));
-  };
+  });
   return (
     <label className="duration-field">
       Scene duration
-      <input
-        type="text"
-        inputMode="decimal"
-        size={5}
-        aria-invalid={error ? true : undefined}
-        value={text ?? String(duration)}
-        onChange={(event) => setText(event.currentTarget.value)}
-        onBlur={commit}
-        onKeyDown={(event) => {
-          if (event.key === 'Enter') commit();
-          if (event.key === 'Escape') {
-            setText(null);
-            setError(null);
-          }
-        }}
-      />
+      <input size={5} {...inputProps} />
       s
       {error && <span role="alert" className="field-error">{error}</span>}
     </label>

@@ -2,10 +2,11 @@
 // poses into the meshes. Renders on demand: playhead or document changes request a frame, and
 // playback requests the next one, so an idle scene costs nothing.
 import { useFrame, useThree } from '@react-three/fiber';
-import { useEffect, useRef } from 'react';
+import { useRef } from 'react';
 import { evaluate } from '../../engine/evaluate';
 import { advancePlayhead, usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
+import { useStoreSubscription } from '../hooks/useStoreSubscription';
 import { recordFrameDrawn } from './frame-probe';
 import type { MeshRegistry } from './mesh-registry';
 
@@ -15,14 +16,7 @@ export function PoseDriver({ registry }: { registry: MeshRegistry }) {
   const invalidate = useThree((state) => state.invalidate);
   const wasPlaying = useRef(false);
 
-  useEffect(() => {
-    const stopPlayback = usePlayback.subscribe(() => invalidate());
-    const stopScene = useScene.subscribe(() => invalidate());
-    return () => {
-      stopPlayback();
-      stopScene();
-    };
-  }, [invalidate]);
+  useStoreSubscription(() => invalidate(), [usePlayback, useScene]);
 
   useFrame((_, delta) => {
     const { doc } = useScene.getState();
