@@ -11,18 +11,24 @@ import { mulberry32 } from '../tests/unit/helpers/random';
 
 interface Figure { median: number; min: number; max: number }
 
-/** Times `frame(i)` in batches; each sample is one batch's time divided by its size. */
-function measure(frame: (i: number) => void, batch = 50, samples = 60, warmup = 200): Figure {
-  for (let i = 0; i < warmup; i++) frame(i);
-  const perFrame: number[] = [];
-  let i = 0;
-  for (let s = 0; s < samples; s++) {
-    const start = performance.now();
-    for (let b = 0; b < batch; b++) frame(i++);
-    perFrame.push((performance.now() - start) / batch);
+/**
+ * Times each `frame(i)` in batches; each sample is one batch's time divided by its size. The
+ * functions' batches alternate, so a slow spell of this shared machine hits all of them alike.
+ */
+function measure(frames: ((i: number) => void)[], batch = 50, samples = 80, warmup = 200): Figure[] {
+  for (const frame of frames) for (let i = 0; i < warmup; i++) frame(i);
+  const perFrame = frames.map(() => [] as number[]);
+  for (let s = 0, i = 0; s < samples; s++, i += batch) {
+    frames.forEach((frame, f) => {
+      const start = performance.now();
+      for (let b = 0; b < batch; b++) frame(i + b);
+      perFrame[f]!.push((performance.now() - start) / batch);
+    });
   }
-  perFrame.sort((a, b) => a - b);
-  return { median: perFrame[Math.floor(samples / 2)]!, min: perFrame[0]!, max: perFrame[samples - 1]! };
+  return perFrame.map((times) => {
+    times.sort((a, b) => a - b);
+    return { median: times[Math.floor(samples / 2)]!, min: times[0]!, max: times[samples - 1]! };
+  });
 }
 
 function report(name: string, figure: Figure): void {
@@ -70,15 +76,21 @@ console.log(`# stress scene: ${stress.objects.length} objects, ${stress.tracks.l
 
 const frameTime = (doc: SceneDoc) => (i: number) => ((i / doc.settings.fps) % doc.settings.duration);
 const demoTime = frameTime(demo);
-report('evaluate demo', measure((i) => evaluate(demo, demoTime(i))));
 const stressTime = frameTime(stress);
-report('evaluate stress', measure((i) => evaluate(stress, stressTime(i))));
 const mixer = bakeToMixer(stress);
-report('mixer stress', measure(() => mixer.update(1 / stress.settings.fps)));
+const [demoFigure, stressFigure, mixerFigure] = measure([
+  (i) => evaluate(demo, demoTime(i)),
+  (i) => evaluate(stress, stressTime(i)),
+  () => mixer.update(1 / stress.settings.fps),
+]);
+report('evaluate demo', demoFigure!);
+report('evaluate stress', stressFigure!);
+report('mixer stress', mixerFigure!);
+console.log(`# evaluate stress / mixer stress: ${(stressFigure!.median / mixerFigure!.median).toFixed(2)}× (medians)`);
 
 const random = mulberry32(10_000);
 const box: LatticeBox = { min: [-0.5, -0.5, -0.5], max: [0.5, 0.5, 0.5] };
 const offsets = Float32Array.from({ length: LATTICE_FLOATS }, () => (random() - 0.5) * 0.2);
 const vertices = Float32Array.from({ length: 30_000 }, () => random() - 0.5);
 const deformed = new Float32Array(vertices.length);
-report('ffd cpu 10k vertices', measure(() => deformPositions(box, offsets, vertices, deformed), 2, 40, 10));
+report('ffd cpu 10k vertices', measure([() => deformPositions(box, offsets, vertices, deformed)], 2, 40, 10)[0]!);

@@ -81,9 +81,8 @@ export function prepareBend(box: LatticeBox, params: BendParams): DirectionalRam
   centerPoint(box, params.bendCenter, params.bendCenterPoint, center);
   if (params.bendDirection === 'freeform') direction.fromArray(params.bendDirectionVector);
   else axisVector(params.bendDirection, direction);
-  if (direction.lengthSq() === 0) return { x: 0, y: 0, z: 0, axis: -1, amounts };
+  if (direction.lengthSq() === 0) return { x: 0, y: 0, z: 0, amounts };
   direction.normalize();
-  const axis = direction.y === 0 && direction.z === 0 ? 0 : direction.x === 0 && direction.z === 0 ? 1 : direction.x === 0 && direction.y === 0 ? 2 : -1;
   for (let p = 0; p < LATTICE_POINTS; p++) {
     const vx = restCoordinate(box, p, 0) - center.x;
     const vy = restCoordinate(box, p, 1) - center.y;
@@ -91,5 +90,5 @@ export function prepareBend(box: LatticeBox, params: BendParams): DirectionalRam
     const along = vx * direction.x + vy * direction.y + vz * direction.z;
     amounts[p] = Math.hypot(vx - along * direction.x, vy - along * direction.y, vz - along * direction.z) * params.bendFactor;
   }
-  return { x: direction.x, y: direction.y, z: direction.z, axis, amounts };
+  return { x: direction.x, y: direction.y, z: direction.z, amounts };
 }

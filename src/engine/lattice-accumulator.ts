@@ -17,8 +17,6 @@ export interface DirectionalRamp {
   x: number;
   y: number;
   z: number;
-  /** 0, 1 or 2 when the direction is that axis (±), so only one coordinate moves; else -1. */
-  axis: number;
   /** Displacement along the direction at progress 1, per control point. */
   amounts: Float32Array;
 }
@@ -69,26 +67,28 @@ export class LatticeAccumulator {
       if (r === 0) for (let i = 0; i < 12; i++) c[i] = base[i]! + progress * delta[i]!;
       else for (let i = 0; i < 12; i++) c[i] = c[i]! + base[i]! + progress * delta[i]!;
     }
+    // The first directional ramp is folded into the one pass that expands the separable part,
+    // the commonest case (one bend), so each control point is written once.
+    const first = this.directionalCount > 0 ? this.directional[0]! : null;
+    const firstAmounts = first ? first.amounts : null;
+    const fp = first ? this.directionalProgress[0]! : 0;
+    const fx = first ? first.x * fp : 0, fy = first ? first.y * fp : 0, fz = first ? first.z * fp : 0;
     let w = 0;
-    for (let k = 0; k < 4; k++) {
+    for (let k = 0, p = 0; k < 4; k++) {
       const z = c[8 + k]!;
       for (let j = 0; j < 4; j++) {
         const y = c[4 + j]!;
-        for (let i = 0; i < 4; i++) {
-          lattice[w++] = c[i]!;
-          lattice[w++] = y;
-          lattice[w++] = z;
+        for (let i = 0; i < 4; i++, p++) {
+          const amount = firstAmounts ? firstAmounts[p]! : 0;
+          lattice[w++] = c[i]! + fx * amount;
+          lattice[w++] = y + fy * amount;
+          lattice[w++] = z + fz * amount;
         }
       }
     }
-    for (let d = 0; d < this.directionalCount; d++) {
-      const { x, y, z, axis, amounts } = this.directional[d]!;
+    for (let d = 1; d < this.directionalCount; d++) {
+      const { x, y, z, amounts } = this.directional[d]!;
       const progress = this.directionalProgress[d]!;
-      if (axis >= 0) {
-        const scale = (axis === 0 ? x : axis === 1 ? y : z) * progress;
-        for (let p = 0, q = axis; p < LATTICE_POINTS; p++, q += 3) lattice[q] = lattice[q]! + amounts[p]! * scale;
-        continue;
-      }
       for (let p = 0, q = 0; p < LATTICE_POINTS; p++, q += 3) {
         const amount = amounts[p]! * progress;
         lattice[q] = lattice[q]! + x * amount;
