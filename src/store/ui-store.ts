@@ -5,6 +5,7 @@ import type { ClipboardEntry } from './edits';
 
 export const MIN_ZOOM = 20;
 export const MAX_ZOOM = 600;
+const STATUS_SECONDS = 6;
 
 export interface UiState {
   /** Selected objects (several, for grouping); the first is the one the inspector shows. */
@@ -56,5 +57,7 @@ export const useUi = create<UiState>()((set, get) => ({
   },
   setStatus(status) {
     set({ status });
+    // A status is news, not state: it fades after a while unless replaced.
+    if (status !== null) setTimeout(() => get().status === status && set({ status: null }), STATUS_SECONDS * 1000);
   },
 }));
