@@ -10,7 +10,7 @@ import { bakePath, type BakedPath } from './path';
 import { prepareBend, prepareScale } from './actions';
 import { LatticeAccumulator, type DirectionalRamp, type SeparableRamp } from './lattice-accumulator';
 import type { ScheduleCursor, ClipTiming } from './schedule';
-import type { ActionType, BendParams, Clip, MotionPathParams, ScaleParams, SceneDoc } from './schema';
+import type { ActionType, BendParams, Clip, MotionPath, MotionPathParams, ScaleParams, SceneDoc } from './schema';
 
 export interface Pose {
   objectId: string;
@@ -71,15 +71,22 @@ export function modelBox(model: string): LatticeBox {
 
 const DEG = Math.PI / 180;
 
+// Documents are immutable and an edit keeps the objects it does not touch, so a path object
+// that survives an edit (a drag, say) keeps its baked samples.
+const bakedPaths = new WeakMap<MotionPath, BakedPath>();
+function bakedPathOf(path: MotionPath): BakedPath {
+  let baked = bakedPaths.get(path);
+  if (!baked) bakedPaths.set(path, (baked = bakePath(path)));
+  return baked;
+}
+
 export function compileScene(doc: SceneDoc): CompiledScene {
   const objectIndex = new Map(doc.objects.map((o, i) => [o.id, i]));
   const groups = new Map(doc.groups.map((g) => [g.id, g.members]));
-  const bakedPaths = new Map<string, BakedPath>();
+  const paths = new Map(doc.paths.map((p) => [p.id, p]));
   const pathFor = (id: string) => {
-    let baked = bakedPaths.get(id);
-    const source = doc.paths.find((p) => p.id === id);
-    if (!baked && source) bakedPaths.set(id, (baked = bakePath(source)));
-    return baked ?? null;
+    const source = paths.get(id);
+    return source ? bakedPathOf(source) : null;
   };
 
   const objects = doc.objects.map((o) => ({

@@ -23,7 +23,8 @@ export function bakePath(path: MotionPath): BakedPath {
     'catmullrom',
     0.5 * path.smoothness,
   );
-  curve.arcLengthDivisions = Math.max(200, path.points.length * 40);
+  // Enough divisions for an accurate arc length, capped so a hostile 2000-point path stays cheap.
+  curve.arcLengthDivisions = Math.min(20_000, Math.max(200, path.points.length * 40));
   const points = new Float32Array(PATH_SAMPLES * 3);
   const tangents = new Float32Array(PATH_SAMPLES * 3);
   const point = new Vector3();
