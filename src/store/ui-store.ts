@@ -17,6 +17,9 @@ export interface UiState {
   clipboard: ClipboardEntry[];
   /** A short message about the last refused or notable action, shown in the timeline. */
   status: string | null;
+  /** Whether the viewport draws the selected object's FFD lattice. */
+  showLattice: boolean;
+  setShowLattice(show: boolean): void;
   selectObject(id: string | null, additive?: boolean): void;
   selectClips(ids: string[], additive?: boolean): void;
   setZoom(zoom: number): void;
@@ -34,6 +37,10 @@ export const useUi = create<UiState>()((set, get) => ({
   collapsedRows: {},
   clipboard: [],
   status: null,
+  showLattice: true,
+  setShowLattice(showLattice) {
+    set({ showLattice });
+  },
   selectObject(id, additive = false) {
     if (id === null) set({ selectedObjectIds: [], selectedClipIds: [] });
     else if (additive) set({ selectedObjectIds: toggled(get().selectedObjectIds, id) });

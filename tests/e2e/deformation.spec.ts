@@ -39,3 +39,43 @@ test('a scale clip deforms the ball on screen through the lattice, keeping its b
   expect(Math.abs(stretched.maxY - rest.maxY)).toBeLessThan(restHeight * 0.15);
   expect(stretched.count).toBeGreaterThan(rest.count * 1.5);
 });
+
+/** Pixels of the lattice cage's amber. */
+async function amberPixels(page: import('@playwright/test').Page) {
+  return page.evaluate(() => {
+    const canvas = document.querySelector('.viewport canvas') as HTMLCanvasElement;
+    const copy = document.createElement('canvas');
+    copy.width = canvas.width;
+    copy.height = canvas.height;
+    const context = copy.getContext('2d')!;
+    context.drawImage(canvas, 0, 0);
+    const { data } = context.getImageData(0, 0, copy.width, copy.height);
+    let count = 0, minY = Infinity, maxY = -Infinity;
+    for (let i = 0; i < data.length; i += 4) {
+      if (data[i]! > 200 && data[i + 1]! > 120 && data[i + 1]! < 190 && data[i + 2]! < 90) {
+        count++;
+        const y = Math.floor(i / 4 / copy.width);
+        minY = Math.min(minY, y);
+        maxY = Math.max(maxY, y);
+      }
+    }
+    return { count, height: maxY - minY };
+  });
+}
+
+test('the selected object shows its 4×4×4 lattice, which follows the deformation', async ({ page }) => {
+  await openApp(page);
+  await openFile(page, 'stretch.json', JSON.stringify(stretchScene));
+  await setTime(page, 0);
+  expect((await amberPixels(page)).count).toBe(0);
+  await page.getByRole('complementary', { name: 'Objects' }).getByRole('button', { name: /Ball/ }).click();
+  await setTime(page, 0);
+  const rest = await amberPixels(page);
+  expect(rest.count).toBeGreaterThan(100);
+  await setTime(page, 1.5);
+  const stretched = await amberPixels(page);
+  expect(stretched.height / rest.height).toBeGreaterThan(1.7);
+  await page.getByLabel('Show the selected object’s lattice').uncheck();
+  await setTime(page, 1);
+  expect((await amberPixels(page)).count).toBe(0);
+});

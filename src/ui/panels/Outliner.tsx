@@ -5,6 +5,7 @@ import { useUi } from '../../store/ui-store';
 export function Outliner() {
   const objects = useScene((state) => state.doc.objects);
   const selectedIds = useUi((state) => state.selectedObjectIds);
+  const showLattice = useUi((state) => state.showLattice);
   return (
     <aside className="outliner" aria-label="Objects">
       <h2>Objects</h2>
@@ -23,6 +24,10 @@ export function Outliner() {
           </li>
         ))}
       </ul>
+      <label className="lattice-toggle">
+        <input type="checkbox" checked={showLattice} onChange={(event) => useUi.getState().setShowLattice(event.currentTarget.checked)} />
+        Show the selected object’s lattice
+      </label>
       <p className="selection" data-testid="selection">
         {selectedIds.length ? `Selected: ${selectedIds.map((id) => objects.find((o) => o.id === id)?.name ?? id).join(', ')}` : 'Nothing selected'}
       </p>

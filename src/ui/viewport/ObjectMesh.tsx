@@ -7,6 +7,7 @@ import modelCatalog from '../../engine/model-catalog.json';
 import type { SceneObject } from '../../engine/schema';
 import { useUi } from '../../store/ui-store';
 import { createFfdMaterials } from './ffd-material';
+import { LatticeCage } from './LatticeCage';
 import type { MeshRegistry } from './mesh-registry';
 
 const CLICK_SLOP_PX = 4;
@@ -25,7 +26,9 @@ interface Props {
 export function ObjectMesh({ object, selected, registry }: Props) {
   const gltf = useLoader(GLTFLoader, modelUrl(object.model));
   const geometry = useMemo(() => (gltf.scene.getObjectByName(object.model) as Mesh).geometry, [gltf, object.model]);
-  const materials = useMemo(() => createFfdMaterials(modelBox(object.model), object.color), [object.model]);
+  const box = useMemo(() => modelBox(object.model), [object.model]);
+  const materials = useMemo(() => createFfdMaterials(box, object.color), [box]);
+  const showLattice = useUi((state) => state.showLattice);
   const isFloor = object.model === 'floor';
 
   useEffect(() => {
@@ -55,6 +58,8 @@ export function ObjectMesh({ object, selected, registry }: Props) {
       castShadow={!isFloor}
       receiveShadow
       onClick={onClick}
-    />
+    >
+      {selected && showLattice && <LatticeCage box={box} uniforms={materials.uniforms} />}
+    </mesh>
   );
 }

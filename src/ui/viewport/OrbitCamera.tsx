@@ -9,7 +9,7 @@ export function OrbitCamera() {
   const invalidate = useThree((state) => state.invalidate);
   useEffect(() => {
     const controls = new OrbitControls(camera, element);
-    controls.target.set(0, 1, 0);
+    controls.target.set(0, 1.2, 0);
     controls.maxPolarAngle = Math.PI * 0.495;
     controls.minDistance = 2;
     controls.maxDistance = 40;

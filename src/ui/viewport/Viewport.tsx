@@ -19,7 +19,7 @@ export function Viewport() {
         dpr={[1, 2]}
         // preserveDrawingBuffer keeps the last frame readable (pixel checks, snapshots).
         gl={{ preserveDrawingBuffer: true, antialias: true }}
-        camera={{ position: [0, 3.2, 10], fov: 42, near: 0.1, far: 200 }}
+        camera={{ position: [0, 2.8, 7.8], fov: 45, near: 0.1, far: 200 }}
         onPointerMissed={() => useUi.getState().selectObject(null)}
       >
         <color attach="background" args={['#eef1f5']} />
