@@ -1,8 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import {
-  addClip, copyClips, deleteClips, duplicateClips, findClip, fitsInTrack, groupObjects, moveClips, pasteClips, renameObject,
-  setClipTiming, setSceneDuration, setTrackMuted, toggleDirection, trimClip, ungroup,
-} from '../../src/store/edits';
+import { addClip, copyClips, deleteClips, duplicateClips, findClip, fitsInTrack, moveClips, pasteClips, setClipTiming, toggleDirection, trimClip } from '../../src/store/edits';
+import { groupObjects, renameObject, setSceneDuration, setTrackMuted, ungroup } from '../../src/store/scene-edits';
 import { evaluate } from '../../src/engine/evaluate';
 import { parseScene } from '../../src/io/restore';
 import { serializeScene } from '../../src/io/files';

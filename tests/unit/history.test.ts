@@ -1,5 +1,6 @@
 import { beforeEach, describe, expect, it } from 'vitest';
-import { moveClips, renameObject } from '../../src/store/edits';
+import { moveClips } from '../../src/store/edits';
+import { renameObject } from '../../src/store/scene-edits';
 import { loadDemoScene } from '../../src/io/demo';
 import { useScene } from '../../src/store/scene-store';
 import { useUi } from '../../src/store/ui-store';

@@ -1,7 +1,7 @@
 // The selected object: its name (committed on Enter or blur), its colour and its model.
 import { useId, useRef, useState } from 'react';
 import type { SceneObject } from '../../engine/schema';
-import { renameObject, setObjectColor } from '../../store/edits';
+import { renameObject, setObjectColor } from '../../store/scene-edits';
 import { useScene } from '../../store/scene-store';
 import { Section } from './ParamFields';
 

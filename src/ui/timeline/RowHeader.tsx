@@ -1,7 +1,8 @@
 import { useState } from 'react';
 import { PRESETS } from '../../engine/presets';
 import type { Stylization } from '../../engine/schema';
-import { addClip, renameGroup, renameObject, ungroup } from '../../store/edits';
+import { addClip } from '../../store/edits';
+import { renameGroup, renameObject, ungroup } from '../../store/scene-edits';
 import { usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';

@@ -1,4 +1,4 @@
-import { setSceneDuration, MAX_SCENE_SECONDS } from '../../store/edits';
+import { setSceneDuration, MAX_SCENE_SECONDS } from '../../store/scene-edits';
 import { usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
 import { MAX_ZOOM, MIN_ZOOM, useUi } from '../../store/ui-store';

@@ -1,7 +1,7 @@
 import { memo } from 'react';
 import { presetInfo } from '../../engine/presets';
 import type { Track } from '../../engine/schema';
-import { deleteTrack, setTrackMuted } from '../../store/edits';
+import { deleteTrack, setTrackMuted } from '../../store/scene-edits';
 import { useScene } from '../../store/scene-store';
 import { ClipView } from './ClipView';
 import type { TimelineRow } from './rows';

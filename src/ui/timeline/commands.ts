@@ -1,5 +1,6 @@
 // Timeline commands shared by the toolbar buttons and the keyboard shortcuts.
-import { copyClips, deleteClips, duplicateClips, groupObjects, pasteClips, toggleDirection } from '../../store/edits';
+import { copyClips, deleteClips, duplicateClips, pasteClips, toggleDirection } from '../../store/edits';
+import { groupObjects } from '../../store/scene-edits';
 import { usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';
