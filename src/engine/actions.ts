@@ -43,9 +43,10 @@ export function applyMotionPath(path: BakedPath, params: MotionPathParams, progr
 export function applyRotate(params: RotateParams, progress: number, spin: Quaternion): void {
   const s = params.startRotation, e = params.endRotation;
   // A turn about one axis (a turntable, a roll) is one half-angle sine and cosine, not six.
-  const axis = s[1] === 0 && e[1] === 0 && s[2] === 0 && e[2] === 0 ? 0 : s[0] === 0 && e[0] === 0 && s[2] === 0 && e[2] === 0 ? 1 : s[0] === 0 && e[0] === 0 && s[1] === 0 && e[1] === 0 ? 2 : -1;
-  if (axis >= 0) {
-    const half = (s[axis]! + (e[axis]! - s[axis]!) * progress) * DEG * 0.5;
+  const still = (a: 0 | 1 | 2) => s[a] === 0 && e[a] === 0;
+  const axis = still(1) && still(2) ? 0 : still(0) && still(2) ? 1 : still(0) && still(1) ? 2 : -1;
+  if (axis !== -1) {
+    const half = (s[axis] + (e[axis] - s[axis]) * progress) * DEG * 0.5;
     const sin = Math.sin(half);
     spin.multiply(quaternion.set(axis === 0 ? sin : 0, axis === 1 ? sin : 0, axis === 2 ? sin : 0, Math.cos(half)));
     return;
