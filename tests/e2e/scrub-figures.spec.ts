@@ -48,23 +48,28 @@ test('scrubbing draws the next frame promptly and renders no React component', a
   await page.mouse.move(left + 0.05 * zoom, y);
   await page.mouse.down();
   const latencies: number[] = [];
+  const draws: number[] = [];
   const rendersPerStep: number[] = [];
   for (let step = 0; step < 60; step++) {
     const commitsBefore = await page.evaluate(() => (window as unknown as { __swayRenderCounts: number[] }).__swayRenderCounts.length);
     await page.mouse.move(left + (0.1 + (step * 3.5) / 60) * zoom, y);
-    const latency = await page.evaluate(
+    const [latency, draw] = await page.evaluate(
       () =>
-        new Promise<number>((resolve) => {
+        new Promise<[number, number]>((resolve) => {
           const w = window as unknown as { __swayFrameTimes: number[]; __swayLastPointer: number };
           const check = () => {
-            const drawn = w.__swayFrameTimes.find((time) => time >= w.__swayLastPointer);
-            if (drawn !== undefined) resolve(drawn - w.__swayLastPointer);
-            else requestAnimationFrame(check);
+            // [start, drawn] pairs: the first frame that started after the pointer event.
+            const times = w.__swayFrameTimes;
+            for (let i = 0; i + 1 < times.length; i += 2) {
+              if (times[i]! >= w.__swayLastPointer) return resolve([times[i + 1]! - w.__swayLastPointer, times[i + 1]! - times[i]!]);
+            }
+            requestAnimationFrame(check);
           };
           check();
         }),
     );
     latencies.push(latency);
+    draws.push(draw);
     const counts = await page.evaluate((from) => (window as unknown as { __swayRenderCounts: number[] }).__swayRenderCounts.slice(from), commitsBefore);
     rendersPerStep.push(counts.reduce((sum, n) => sum + Math.max(0, n), 0));
     await page.evaluate(() => ((window as unknown as { __swayFrameTimes: number[] }).__swayFrameTimes.length = 0));
@@ -74,7 +79,11 @@ test('scrubbing draws the next frame promptly and renders no React component', a
   const sorted = [...latencies].sort((a, b) => a - b);
   const median = sorted[30]!;
   const rendered = [...rendersPerStep].sort((a, b) => a - b);
-  const summary = `scrub figures: pointer→frame median ${median.toFixed(1)} ms (min ${sorted[0]!.toFixed(1)}, max ${sorted[59]!.toFixed(1)}) over 60 steps; React components rendered per step: median ${rendered[30]}, max ${rendered[59]}`;
+  const drawMedian = [...draws].sort((a, b) => a - b)[30]!;
+  const summary =
+    `scrub figures: pointer→frame median ${median.toFixed(1)} ms (min ${sorted[0]!.toFixed(1)}, max ${sorted[59]!.toFixed(1)}) over 60 steps, ` +
+    `of which evaluating and drawing the frame took a median ${drawMedian.toFixed(1)} ms; ` +
+    `React components rendered per step: median ${rendered[30]}, max ${rendered[59]}`;
   console.log(summary);
   test.info().annotations.push({ type: 'figures', description: summary });
   await expect(page.getByRole('status', { name: 'Current time' })).toContainText('3.5');

@@ -7,7 +7,7 @@ import { evaluate } from '../../engine/evaluate';
 import { advancePlayhead, usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
 import { useStoreSubscription } from '../hooks/useStoreSubscription';
-import { recordFrameDrawn } from './frame-probe';
+import { recordFrameDrawn, recordFrameStart } from './frame-probe';
 import type { MeshRegistry } from './mesh-registry';
 
 const MAX_FRAME_STEP = 0.1;
@@ -19,6 +19,7 @@ export function PoseDriver({ registry }: { registry: MeshRegistry }) {
   useStoreSubscription(() => invalidate(), [usePlayback, useScene]);
 
   useFrame((_, delta) => {
+    recordFrameStart();
     const { doc } = useScene.getState();
     const { playing } = usePlayback.getState();
     // The clock runs while idle; the first frame of playback must not jump by the idle time.
