@@ -14,6 +14,9 @@ import { addPresetAtPlayhead } from '../timeline/RowHeader';
 import { timelineRows } from '../timeline/rows';
 import { PresetIcon } from './PresetIcon';
 
+/** Length of a clip dropped from the library. */
+const NEW_CLIP_SECONDS = 1;
+
 interface Drop {
   target: Target;
   trackId?: string;
@@ -38,12 +41,23 @@ function PresetCard({ preset }: { preset: PresetInfo }) {
   const ghost = useRef<HTMLDivElement>(null);
   const drag = useRef<{ x: number; y: number; moved: boolean; over: HTMLElement | null } | null>(null);
 
-  const highlight = (row: HTMLElement | null) => {
+  const preview = useRef<HTMLDivElement | null>(null);
+
+  /** Lights up the row under the pointer and outlines where the new clip would land in it. */
+  const highlight = (drop: Drop | null) => {
     const state = drag.current!;
-    if (state.over === row) return;
-    state.over?.classList.remove('drop-target');
-    row?.classList.add('drop-target');
-    state.over = row;
+    const row = drop?.row ?? null;
+    if (state.over !== row) {
+      state.over?.classList.remove('drop-target');
+      row?.classList.add('drop-target');
+      state.over = row;
+    }
+    if (!drop) return preview.current?.remove();
+    preview.current ??= Object.assign(document.createElement('div'), { className: 'drop-preview' });
+    const zoom = useUi.getState().zoom;
+    preview.current.style.left = `${drop.start * zoom}px`;
+    preview.current.style.width = `${NEW_CLIP_SECONDS * zoom}px`;
+    drop.row.querySelector('[data-lane]')?.appendChild(preview.current);
   };
   const onPointerDown = (event: PointerEvent<HTMLButtonElement>) => {
     if (event.button !== 0) return;
@@ -59,7 +73,7 @@ function PresetCard({ preset }: { preset: PresetInfo }) {
       ghost.current.style.display = 'flex';
       ghost.current.style.transform = `translate(${event.clientX + 8}px, ${event.clientY + 8}px)`;
     }
-    highlight(dropAt(event.clientX, event.clientY, !event.altKey)?.row ?? null);
+    highlight(dropAt(event.clientX, event.clientY, !event.altKey));
   };
   const onPointerUp = (event: PointerEvent<HTMLButtonElement>) => {
     const state = drag.current;
@@ -72,7 +86,7 @@ function PresetCard({ preset }: { preset: PresetInfo }) {
     if (!drop) return;
     let clipId: string | null = null;
     useScene.getState().apply((doc) => {
-      const result = addClip(doc, { target: drop.target, stylization: preset.stylization, start: drop.start, trackId: drop.trackId });
+      const result = addClip(doc, { target: drop.target, stylization: preset.stylization, start: drop.start, duration: NEW_CLIP_SECONDS, trackId: drop.trackId });
       clipId = result.clipId;
       return result.doc;
     });

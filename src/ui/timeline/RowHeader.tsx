@@ -1,4 +1,4 @@
-import { useState } from 'react';
+import { useEffect, useRef, useState } from 'react';
 import { PRESETS } from '../../engine/presets';
 import type { Stylization } from '../../engine/schema';
 import { addClip } from '../../store/edits';
@@ -29,13 +29,26 @@ interface Props {
 export function RowHeader({ row, collapsed, selected }: Props) {
   const [editing, setEditing] = useState(false);
   const [menuOpen, setMenuOpen] = useState(false);
+  const menu = useRef<HTMLDivElement>(null);
+  // The menu closes on a click elsewhere or on Escape, as menus do.
+  useEffect(() => {
+    if (!menuOpen) return;
+    const onPointerDown = (event: PointerEvent) => !menu.current?.contains(event.target as Node) && setMenuOpen(false);
+    const onKeyDown = (event: KeyboardEvent) => event.key === 'Escape' && setMenuOpen(false);
+    window.addEventListener('pointerdown', onPointerDown);
+    window.addEventListener('keydown', onKeyDown);
+    return () => {
+      window.removeEventListener('pointerdown', onPointerDown);
+      window.removeEventListener('keydown', onKeyDown);
+    };
+  }, [menuOpen]);
   const isGroup = row.target.kind === 'group';
   const commitName = (name: string) => {
     setEditing(false);
     useScene.getState().apply((doc) => (isGroup ? renameGroup(doc, row.id, name) : renameObject(doc, row.id, name)));
   };
   return (
-    <div className={`tl-header row-header${selected ? ' selected' : ''}`}>
+    <div className={`tl-header row-header${selected ? ' selected' : ''}${menuOpen ? ' menu-open' : ''}`}>
       <button
         type="button"
         className="twisty"
@@ -75,12 +88,12 @@ export function RowHeader({ row, collapsed, selected }: Props) {
           ⊟
         </button>
       )}
-      <div className="add-menu">
+      <div className="add-menu" ref={menu}>
         <button type="button" className="small" aria-label={`Add clip to ${row.name}`} aria-haspopup="menu" aria-expanded={menuOpen} onClick={() => setMenuOpen(!menuOpen)}>
           +
         </button>
         {menuOpen && (
-          <ul role="menu" className="menu" onMouseLeave={() => setMenuOpen(false)}>
+          <ul role="menu" className="menu" aria-label={`Presets to add to ${row.name}`}>
             {PRESETS.map((preset) => (
               <li key={preset.stylization} role="none">
                 <button
