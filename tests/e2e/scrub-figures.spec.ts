@@ -14,15 +14,14 @@ test('scrubbing draws the next frame promptly and renders no React component', a
     const COMPONENT_TAGS = new Set([0, 1, 11, 14, 15]);
     const PERFORMED_WORK = 1;
     type Fiber = { tag: number; flags: number; child: Fiber | null; sibling: Fiber | null; alternate: Fiber | null };
-    const walk = (fiber: Fiber | null, previous: Fiber | null): number => {
+    const walk = (fiber: Fiber | null): number => {
       let count = 0;
       for (let node = fiber; node; node = node.sibling) {
         const before = node.alternate;
         if (COMPONENT_TAGS.has(node.tag) && (!before || (node.flags & PERFORMED_WORK) !== 0)) count++;
         // An untouched subtree keeps the very same child fibers: nothing below it rendered.
-        if (!before || node.child !== before.child) count += walk(node.child, before?.child ?? null);
+        if (!before || node.child !== before.child) count += walk(node.child);
       }
-      void previous;
       return count;
     };
     w.__REACT_DEVTOOLS_GLOBAL_HOOK__ = {
@@ -35,7 +34,7 @@ test('scrubbing draws the next frame promptly and renders no React component', a
       onPostCommitFiberRoot: () => {},
       onCommitFiberRoot: (_id: number, root: { current: Fiber }) => {
         const current = root.current;
-        renders.push(current.alternate ? walk(current.child, current.alternate.child) : -1);
+        renders.push(current.alternate ? walk(current.child) : -1);
       },
     };
     window.addEventListener('pointermove', (event) => (w.__swayLastPointer = event.timeStamp), { capture: true });

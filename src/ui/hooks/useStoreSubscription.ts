@@ -15,6 +15,5 @@ export function useStoreSubscription(update: () => void, stores: readonly Subscr
     const stops = stores.map((store) => store.subscribe(update));
     return () => stops.forEach((stop) => stop());
     // The stores and the update are fixed for a component's life.
-    // eslint-disable-next-line react-hooks/exhaustive-deps
   }, []);
 }

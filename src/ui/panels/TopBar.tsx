@@ -3,12 +3,14 @@ import { downloadScene } from '../../io/files';
 import { useScene } from '../../store/scene-store';
 
 export async function openSceneFile(file: File): Promise<void> {
-  const { load } = useScene.getState();
+  let text: string;
   try {
-    load(await file.text(), file.name);
+    text = await file.text();
   } catch (error) {
-    load(null, `${file.name} (${String(error)})`);
+    useScene.setState({ loadReport: { source: file.name, errors: [`(file): could not be read (${String(error)})`], warnings: [] } });
+    return;
   }
+  useScene.getState().load(text, file.name);
 }
 
 export function TopBar() {
