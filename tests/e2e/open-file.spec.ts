@@ -39,3 +39,18 @@ test('a valid file replaces the scene, and undo brings the old one back', async 
   await expect(page.getByText('Bouncing ball')).toBeVisible();
   await expect(page.getByRole('complementary', { name: 'Objects' }).getByRole('button', { name: /Fish/ })).toHaveCount(1);
 });
+
+test('a huge file is refused before it is read; unknown models and wrong types are named by path', async ({ page }) => {
+  await openApp(page);
+  await openFile(page, 'huge.json', ' '.repeat(9 * 1024 * 1024));
+  await expect(page.getByRole('alert')).toContainText('(file): is 9.0 MB, more than the 8 MB a scene may be');
+  await page.getByRole('button', { name: 'Dismiss' }).click();
+
+  const bad = structuredClone(demo) as Record<string, any>;
+  bad.objects[1].model = 'teapot';
+  bad.objects[2].position = [0, 'high', 0];
+  await openFile(page, 'bad-objects.json', JSON.stringify(bad));
+  await expect(page.getByRole('alert')).toContainText('objects[1].model: expected "ball" or "duck" or "fish" or "floor", got "teapot"');
+  await expect(page.getByRole('alert')).toContainText('objects[2].position[1]: expected a number, got "high"');
+  await expect(page.getByText('Bouncing ball')).toBeVisible();
+});

@@ -1,14 +1,19 @@
 import { useRef } from 'react';
 import { downloadScene } from '../../io/files';
+import { MAX_DOCUMENT_BYTES } from '../../io/restore';
 import { useScene } from '../../store/scene-store';
 
 export async function openSceneFile(file: File): Promise<void> {
+  const refuse = (error: string) => useScene.setState({ loadReport: { source: file.name, errors: [error], warnings: [] } });
+  // Refuse a huge file before reading it into memory.
+  if (file.size > MAX_DOCUMENT_BYTES) {
+    return refuse(`(file): is ${(file.size / 1048576).toFixed(1)} MB, more than the ${MAX_DOCUMENT_BYTES / 1048576} MB a scene may be`);
+  }
   let text: string;
   try {
     text = await file.text();
   } catch (error) {
-    useScene.setState({ loadReport: { source: file.name, errors: [`(file): could not be read (${String(error)})`], warnings: [] } });
-    return;
+    return refuse(`(file): could not be read (${String(error)})`);
   }
   useScene.getState().load(text, file.name);
 }
