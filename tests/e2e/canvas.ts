@@ -2,7 +2,8 @@
 // its drawing buffer) and pixels of a colour class are counted and located.
 import type { Page } from '@playwright/test';
 
-export type ColourClass = 'red' | 'blue';
+/** red: the ball; blue: the fish; amber: the lattice cage of the selected object. */
+export type ColourClass = 'red' | 'blue' | 'amber';
 
 export interface Blob2D {
   count: number;
@@ -37,7 +38,10 @@ export async function findColour(page: Page, colour: ColourClass): Promise<Blob2
       for (let x = 0; x < copy.width; x++) {
         const i = 4 * (y * copy.width + x);
         const r = data[i]!, g = data[i + 1]!, b = data[i + 2]!;
-        const match = wanted === 'red' ? r > 110 && r > 2 * g && r > 2 * b : b > 110 && b > r + 50 && b > g + 20;
+        const match =
+          wanted === 'red' ? r > 110 && r > 2 * g && r > 2 * b
+          : wanted === 'blue' ? b > 110 && b > r + 50 && b > g + 20
+          : r > 200 && g > 120 && g < 190 && b < 90;
         if (!match) continue;
         count++; sx += x; sy += y;
         if (y < minY) minY = y;

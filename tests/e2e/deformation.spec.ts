@@ -1,4 +1,4 @@
-import { expect, test } from '@playwright/test';
+import { expect, test, type Page } from '@playwright/test';
 import { findColour, openApp, openFile, setTime } from './canvas';
 
 // A ball resting on the floor, stretched to twice its height from its bottom by a Scale clip:
@@ -40,27 +40,10 @@ test('a scale clip deforms the ball on screen through the lattice, keeping its b
   expect(stretched.count).toBeGreaterThan(rest.count * 1.5);
 });
 
-/** Pixels of the lattice cage's amber. */
-async function amberPixels(page: import('@playwright/test').Page) {
-  return page.evaluate(() => {
-    const canvas = document.querySelector('.viewport canvas') as HTMLCanvasElement;
-    const copy = document.createElement('canvas');
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const context = copy.getContext('2d')!;
-    context.drawImage(canvas, 0, 0);
-    const { data } = context.getImageData(0, 0, copy.width, copy.height);
-    let count = 0, minY = Infinity, maxY = -Infinity;
-    for (let i = 0; i < data.length; i += 4) {
-      if (data[i]! > 200 && data[i + 1]! > 120 && data[i + 1]! < 190 && data[i + 2]! < 90) {
-        count++;
-        const y = Math.floor(i / 4 / copy.width);
-        minY = Math.min(minY, y);
-        maxY = Math.max(maxY, y);
-      }
-    }
-    return { count, height: maxY - minY };
-  });
+/** The lattice cage's amber pixels: how many, and how tall the cage is drawn. */
+async function amberPixels(page: Page) {
+  const cage = await findColour(page, 'amber');
+  return { count: cage.count, height: cage.maxY - cage.minY };
 }
 
 test('the selected object shows its 4×4×4 lattice, which follows the deformation', async ({ page }) => {
