@@ -88,6 +88,19 @@ report('evaluate stress', stressFigure!);
 report('mixer stress', mixerFigure!);
 console.log(`# evaluate stress / mixer stress: ${(stressFigure!.median / mixerFigure!.median).toFixed(2)}× (medians)`);
 
+/** Heap growth over 10,000 evaluations after a collection: the per-frame loop must allocate nothing. */
+function heapGrowth(doc: SceneDoc, frames = 10_000): number {
+  const gc = (globalThis as { gc?: () => void }).gc;
+  if (!gc) throw new Error('run the bench with node --expose-gc (npm run bench does)');
+  gc();
+  const before = process.memoryUsage().heapUsed;
+  for (let i = 0; i < frames; i++) evaluate(doc, stressTime(i));
+  const grown = process.memoryUsage().heapUsed - before;
+  return grown;
+}
+const idle = heapGrowth(loadDemoScene(), 0); // what measuring itself costs
+console.log(`evaluate stress heap growth: ${Math.max(0, heapGrowth(stress) - idle)} bytes over 10000 frames`);
+
 const random = mulberry32(10_000);
 const box: LatticeBox = { min: [-0.5, -0.5, -0.5], max: [0.5, 0.5, 0.5] };
 const offsets = Float32Array.from({ length: LATTICE_FLOATS }, () => (random() - 0.5) * 0.2);

@@ -1,31 +1,26 @@
 // paper §5.1–5.2: every clip runs through a node cluster, Animation → Action → Effect.
 // Presets are factories that build clusters; a track without a graph of its own runs its preset's.
+// The Effect node names the stylization (or Custom, §5.3); the Action node may be any Action the
+// registry knows, so a graph can swap a preset's Action (Figure 8d).
 import { DEFAULT_CURVE } from './curve';
-import type { ActionType, CurvePoint, NodeGraph, SceneDoc, Stylization, Track } from './schema';
+import { effectModule, type ActionType, type Stylization } from './registry';
+import type { CurvePoint, NodeGraph, SceneDoc, Track } from './schema';
 
 export interface ResolvedCluster {
   /** The Animation node's curve points. */
   curve: readonly CurvePoint[];
   action: ActionType;
-  /** A preset's Effect node rewrites the curve's end tangents from Easing; a custom one does not. */
+  /** A Custom Effect node uses the curve as drawn; a preset's applies its curve rule (Easing). */
   custom: boolean;
 }
 
-/** paper §5.2: "Motion path, Scale, Rotate, and Bend use their corresponding Action nodes". */
-const PRESET_ACTIONS: Record<Stylization, ActionType> = {
-  motionPath: 'motionPath',
-  scale: 'scale',
-  rotate: 'rotate',
-  bend: 'bend',
-};
-
-export function presetGraph(stylization: Stylization, id: string, name = stylization): NodeGraph {
+export function presetGraph(stylization: Stylization, id: string, name: string = stylization): NodeGraph {
   return {
     id,
     name,
     nodes: [
       { id: `${id}-animation`, kind: 'animation', position: { x: 0, y: 0 }, curve: DEFAULT_CURVE.map((p) => ({ ...p })) },
-      { id: `${id}-action`, kind: 'action', position: { x: 240, y: 0 }, action: PRESET_ACTIONS[stylization] },
+      { id: `${id}-action`, kind: 'action', position: { x: 240, y: 0 }, action: effectModule(stylization).action as ActionType },
       { id: `${id}-effect`, kind: 'effect', position: { x: 480, y: 0 }, stylization },
     ],
     edges: [
@@ -35,7 +30,7 @@ export function presetGraph(stylization: Stylization, id: string, name = styliza
   };
 }
 
-type Resolution = { ok: true; cluster: ResolvedCluster } | { ok: false; problem: string };
+export type Resolution = { ok: true; cluster: ResolvedCluster } | { ok: false; problem: string };
 
 /** Follows the graph's edges from its Effect node back to the Action and Animation nodes. */
 export function resolveCluster(graph: NodeGraph, stylization: Stylization): Resolution {
@@ -53,15 +48,7 @@ export function resolveCluster(graph: NodeGraph, stylization: Stylization): Reso
   if (!action || action.kind !== 'action') return { ok: false, problem: `graph "${graph.id}": no Action node is connected to the Effect node` };
   const animation = inputOf(action.id, 'animation');
   if (!animation || animation.kind !== 'animation') return { ok: false, problem: `graph "${graph.id}": no Animation node is connected to the Action node` };
-  if (action.action !== PRESET_ACTIONS[stylization]) {
-    return { ok: false, problem: `graph "${graph.id}": a ${stylization} track needs a ${PRESET_ACTIONS[stylization]} Action node, has ${action.action}` };
-  }
   return { ok: true, cluster: { curve: animation.curve, action: action.action, custom: effect.stylization === 'custom' } };
-}
-
-export function findClusterProblem(graph: NodeGraph, stylization: Stylization): string | null {
-  const result = resolveCluster(graph, stylization);
-  return result.ok ? null : result.problem;
 }
 
 const presetClusters = new Map<Stylization, ResolvedCluster>();
@@ -79,10 +66,14 @@ export function presetCluster(stylization: Stylization): ResolvedCluster {
 }
 
 /** The cluster a track's clips run through: its own graph's, or its preset's. */
-export function trackCluster(doc: SceneDoc, track: Track): ResolvedCluster {
-  if (track.graphId === null) return presetCluster(track.stylization);
+export function resolveTrackCluster(doc: Pick<SceneDoc, 'graphs'>, track: Pick<Track, 'graphId' | 'stylization'>): Resolution {
+  if (track.graphId === null) return { ok: true, cluster: presetCluster(track.stylization) };
   const graph = doc.graphs.find((g) => g.id === track.graphId);
-  const result = graph ? resolveCluster(graph, track.stylization) : null;
-  // restore rejects broken graphs, so this fallback only guards documents built in code.
-  return result?.ok ? result.cluster : presetCluster(track.stylization);
+  return graph ? resolveCluster(graph, track.stylization) : { ok: false, problem: `no graph "${track.graphId}" in this scene` };
+}
+
+/** The cluster of a track of a restored document (restore drops tracks whose graph does not resolve). */
+export function trackCluster(doc: SceneDoc, track: Track): ResolvedCluster {
+  const result = resolveTrackCluster(doc, track);
+  return result.ok ? result.cluster : presetCluster(track.stylization);
 }

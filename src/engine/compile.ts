@@ -1,40 +1,30 @@
 // Turns a SceneDoc into flat, pre-resolved data for per-frame evaluation: clusters resolved,
-// curves packed, paths baked, targets as indices, and one reusable Pose per object.
+// each clip's Animation curve built by its Effect (phase 0), every clip prepared by its Action
+// once per target object, tracks ordered by phase, and one reusable frame per object.
 // Compiled once per document object (documents are immutable; an edit makes a new one).
 import { Euler, Quaternion, Vector3 } from 'three';
 import { trackCluster } from './cluster';
-import { easedCurvePoints, packCurve, type PackedCurve } from './curve';
+import { packCurve, type PackedCurve } from './curve';
 import { LATTICE_FLOATS, type LatticeBox } from './ffd';
+import { LatticeAccumulator } from './lattice-accumulator';
 import modelCatalog from './model-catalog.json';
 import { bakePath, type BakedPath } from './path';
-import { prepareBend, prepareScale } from './actions';
-import { LatticeAccumulator, type DirectionalRamp, type SeparableRamp } from './lattice-accumulator';
-import type { ScheduleCursor, ClipTiming } from './schedule';
-import type { ActionType, BendParams, Clip, MotionPath, MotionPathParams, ScaleParams, SceneDoc } from './schema';
+import type { Pose } from './pose';
+import { actionModule, effectModule } from './registry';
+import { PHASE_ORDER, type ActionModule, type ObjectFrame } from './registry/types';
+import type { ClipTiming, ScheduleCursor } from './schedule';
+import type { MotionPath, SceneDoc } from './schema';
 
-export interface Pose {
-  objectId: string;
-  position: Vector3;
-  quaternion: Quaternion;
-  scale: Vector3;
-  /** 64 control-point offsets from the rest lattice, xyz each (model space). */
-  lattice: Float32Array;
-  /** Motion trail state for staging: direction opposite to the motion, and length (0 = none). */
-  trail: { direction: Vector3; length: number };
-}
+export type { Pose } from './pose';
 
 export interface CompiledClip extends ClipTiming {
   curve: PackedCurve;
-  params: Clip['params'];
-  /** Baked path of a motion path clip. */
-  path: BakedPath | null;
-  /** Lattice displacement ramps of a scale or bend clip, one per target (in track.targets order). */
-  separable: SeparableRamp[] | null;
-  directional: DirectionalRamp[] | null;
+  /** What the Action prepared for this clip, one per target (in the track's targets order). */
+  prepared: unknown[];
 }
 
 export interface CompiledTrack {
-  action: ActionType;
+  action: ActionModule;
   targets: Int32Array;
   clips: CompiledClip[];
   cursor: ScheduleCursor;
@@ -47,20 +37,12 @@ export interface CompiledObject {
   baseScale: Vector3;
 }
 
-/** Per-object accumulators of one evaluation, kept so a frame allocates nothing. */
-export interface PoseScratch {
-  /** paper §4.2.2 Is Rotate To Path: the rotation aligning the object's axis to the path. */
-  align: Quaternion[];
-  /** Rotate clips, composed in track order, applied in the object's own frame. */
-  spin: Quaternion[];
-  lattice: LatticeAccumulator[];
-}
-
 export interface CompiledScene {
   objects: CompiledObject[];
+  /** In evaluation order: by phase (position, orientation, lattice), then document order. */
   tracks: CompiledTrack[];
+  frames: ObjectFrame[];
   poses: Pose[];
-  scratch: PoseScratch;
 }
 
 export function modelBox(model: string): LatticeBox {
@@ -84,7 +66,7 @@ export function compileScene(doc: SceneDoc): CompiledScene {
   const objectIndex = new Map(doc.objects.map((o, i) => [o.id, i]));
   const groups = new Map(doc.groups.map((g) => [g.id, g.members]));
   const paths = new Map(doc.paths.map((p) => [p.id, p]));
-  const pathFor = (id: string) => {
+  const path = (id: string) => {
     const source = paths.get(id);
     return source ? bakedPathOf(source) : null;
   };
@@ -103,22 +85,24 @@ export function compileScene(doc: SceneDoc): CompiledScene {
     const targets = Int32Array.from(memberIds.map((id) => objectIndex.get(id) ?? -1).filter((i) => i >= 0));
     if (targets.length === 0) continue;
     const cluster = trackCluster(doc, track);
+    const action = actionModule(cluster.action);
+    const effect = effectModule(track.stylization);
     const clips = [...track.clips]
       .sort((a, b) => a.start - b.start)
       .map((clip): CompiledClip => ({
         start: clip.start,
         duration: clip.duration,
         reverse: clip.direction === 'reverse',
-        curve: packCurve(cluster.custom ? cluster.curve : easedCurvePoints(cluster.curve, clip.easing)),
-        params: clip.params,
-        path: cluster.action === 'motionPath' ? pathFor((clip.params as MotionPathParams).pathId) : null,
-        separable: cluster.action === 'scale' ? Array.from(targets, (o) => prepareScale(objects[o]!.box, clip.params as ScaleParams)) : null,
-        directional: cluster.action === 'bend' ? Array.from(targets, (o) => prepareBend(objects[o]!.box, clip.params as BendParams)) : null,
+        // Phase 0: the Effect's curve rule (a Custom Effect node uses the curve as drawn, §5.3).
+        curve: packCurve(cluster.custom ? cluster.curve : effect.curve({ points: cluster.curve, clip })),
+        prepared: Array.from(targets, (o) => action.prepare(clip.params, { box: objects[o]!.box, path })),
       }));
-    tracks.push({ action: cluster.action, targets, clips, cursor: { index: 0 } });
+    tracks.push({ action, targets, clips, cursor: { index: 0 } });
   }
+  // A stable sort: within a phase, document order (Rotate clips compose in track order).
+  tracks.sort((a, b) => PHASE_ORDER[a.action.phase] - PHASE_ORDER[b.action.phase]);
 
-  const poses = doc.objects.map((o) => ({
+  const poses: Pose[] = doc.objects.map((o) => ({
     objectId: o.id,
     position: new Vector3(),
     quaternion: new Quaternion(),
@@ -126,16 +110,15 @@ export function compileScene(doc: SceneDoc): CompiledScene {
     lattice: new Float32Array(LATTICE_FLOATS),
     trail: { direction: new Vector3(), length: 0 },
   }));
-  const scaleTracks = new Int32Array(doc.objects.length);
-  const bendTracks = new Int32Array(doc.objects.length);
-  for (const track of tracks) {
-    const counts = track.action === 'scale' ? scaleTracks : track.action === 'bend' ? bendTracks : null;
-    if (counts) for (const o of track.targets) counts[o]!++;
-  }
-  const scratch = {
-    align: doc.objects.map(() => new Quaternion()),
-    spin: doc.objects.map(() => new Quaternion()),
-    lattice: doc.objects.map((_, o) => new LatticeAccumulator(scaleTracks[o]!, bendTracks[o]!)),
-  };
-  return { objects, tracks, poses, scratch };
+  const latticeTracks = new Int32Array(doc.objects.length);
+  for (const track of tracks) if (track.action.phase === 'lattice') for (const o of track.targets) latticeTracks[o]!++;
+  const frames = objects.map((object, o): ObjectFrame => ({
+    pose: poses[o]!,
+    box: object.box,
+    motion: { position: new Vector3(), velocity: new Vector3(), tangent: new Vector3(), path: null, progress: 0, clipStart: -Infinity },
+    align: new Quaternion(),
+    spin: new Quaternion(),
+    lattice: new LatticeAccumulator(object.box, latticeTracks[o]!),
+  }));
+  return { objects, tracks, frames, poses };
 }

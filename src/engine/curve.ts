@@ -13,32 +13,63 @@ export function packCurve(points: readonly CurvePoint[]): PackedCurve {
   return packed;
 }
 
-/** Evaluates the curve at `t`, holding the end values outside its time range. Allocation-free. */
-export function evaluateCurve(curve: PackedCurve, t: number): number {
+/** What sampleCurve reads (`local`) and writes: the value there and, when asked, the slope. */
+export interface CurveSample {
+  local: number;
+  progress: number;
+  progressRate: number;
+}
+
+/**
+ * The curve's value at `out.local` (its end values held outside its time range) and, with
+ * `withSlope`, its slope d value / d t there (0 outside the range, where the ends are held).
+ * Allocation-free: numbers travel in `out`, since a double passed to or returned from a call the
+ * engine does not inline is boxed, an allocation per call.
+ */
+export function sampleCurve(curve: PackedCurve, out: CurveSample, withSlope: boolean): void {
+  const t = out.local;
   const count = curve.length / STRIDE;
-  if (t <= curve[0]!) return curve[1]!;
   const lastIndex = (count - 1) * STRIDE;
-  if (t >= curve[lastIndex]!) return curve[lastIndex + 1]!;
+  if (t <= curve[0]! || t >= curve[lastIndex]!) {
+    out.progress = t <= curve[0]! ? curve[1]! : curve[lastIndex + 1]!;
+    // At an end point itself the curve is still defined one-sidedly: its slope is the end tangent.
+    out.progressRate = !withSlope ? 0 : t === curve[0]! ? curve[3]! : t === curve[lastIndex]! ? curve[lastIndex + 2]! : 0;
+    return;
+  }
   let k = 0;
   while (k < count - 2 && t >= curve[(k + 1) * STRIDE]!) k++;
   const a = k * STRIDE;
   const b = a + STRIDE;
   const t0 = curve[a]!;
   const dt = curve[b]! - t0;
-  if (dt <= 0) return curve[b + 1]!;
+  if (dt <= 0) {
+    out.progress = curve[b + 1]!;
+    out.progressRate = 0;
+    return;
+  }
+  const p0 = curve[a + 1]!, m0 = curve[a + 3]!, p1 = curve[b + 1]!, m1 = curve[b + 2]!;
   const s = (t - t0) / dt;
   const s2 = s * s;
   const s3 = s2 * s;
-  const h00 = 2 * s3 - 3 * s2 + 1;
-  const h10 = s3 - 2 * s2 + s;
-  const h01 = -2 * s3 + 3 * s2;
-  const h11 = s3 - s2;
-  return h00 * curve[a + 1]! + h10 * dt * curve[a + 3]! + h01 * curve[b + 1]! + h11 * dt * curve[b + 2]!;
+  out.progress = (2 * s3 - 3 * s2 + 1) * p0 + (s3 - 2 * s2 + s) * dt * m0 + (-2 * s3 + 3 * s2) * p1 + (s3 - s2) * dt * m1;
+  // The Hermite basis differentiated, d/dt = (1/dt) d/ds.
+  out.progressRate = withSlope ? ((6 * s2 - 6 * s) * (p0 - p1)) / dt + (3 * s2 - 4 * s + 1) * m0 + (3 * s2 - 2 * s) * m1 : 0;
 }
 
-/** Slope of the curve at `t` (used for speeds, e.g. staging's trail length, paper §5.2). */
-export function curveSlope(curve: PackedCurve, t: number, h = 1e-4): number {
-  return (evaluateCurve(curve, t + h) - evaluateCurve(curve, t - h)) / (2 * h);
+const scratch: CurveSample = { local: 0.5, progress: 0.5, progressRate: 0.5 };
+
+/** The curve's value at `t`, holding the end values outside its time range. */
+export function evaluateCurve(curve: PackedCurve, t: number): number {
+  scratch.local = t;
+  sampleCurve(curve, scratch, false);
+  return scratch.progress;
+}
+
+/** Slope d value / d t at `t` (0 outside the curve's range; the end tangent at an end point). */
+export function curveSlope(curve: PackedCurve, t: number): number {
+  scratch.local = t;
+  sampleCurve(curve, scratch, true);
+  return scratch.progressRate;
 }
 
 /**

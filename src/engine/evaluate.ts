@@ -1,14 +1,18 @@
 // evaluate(doc, t): every object's pose at time t. Pure and deterministic: the same document and
-// time give the same poses. The returned poses are reused buffers, valid until the next call for
-// the same document; the per-frame loop allocates nothing.
-import { applyMotionPath, applyRotate } from './actions';
+// time give the same poses (velocities come from the curves' derivatives at t, never from an
+// earlier frame). The returned poses are reused buffers, valid until the next call for the same
+// document; the per-frame loop allocates nothing.
+//
+// Phases (registry/types.ts): position (motion paths) and orientation (rotate) write each
+// object's motion context; then the lattice writers, which may read it.
 import { compileScene, type CompiledScene, type Pose } from './compile';
-import { evaluateCurve } from './curve';
-import { sampleSchedule, type ScheduleSample } from './schedule';
-import type { MotionPathParams, RotateParams, SceneDoc } from './schema';
+import { sampleCurve } from './curve';
+import type { TrackSample } from './registry/types';
+import { sampleSchedule } from './schedule';
+import type { SceneDoc } from './schema';
 
 const compiled = new WeakMap<SceneDoc, CompiledScene>();
-const sample: ScheduleSample = { clip: 0, local: 0 };
+const sample: TrackSample = { progress: 0.5, progressRate: 0.5, clip: 0, local: 0.5, localRate: 0.5, start: 0.5, curve: new Float64Array(8) };
 
 export function compiledSceneOf(doc: SceneDoc): CompiledScene {
   let scene = compiled.get(doc);
@@ -18,45 +22,41 @@ export function compiledSceneOf(doc: SceneDoc): CompiledScene {
 
 export function evaluate(doc: SceneDoc, t: number): readonly Pose[] {
   const scene = compiledSceneOf(doc);
-  const { objects, poses, tracks, scratch } = scene;
-  for (let o = 0; o < poses.length; o++) {
-    const pose = poses[o]!;
+  const { objects, frames, tracks, poses } = scene;
+  for (let o = 0; o < frames.length; o++) {
+    const frame = frames[o]!;
     const object = objects[o]!;
-    pose.position.copy(object.basePosition);
-    pose.scale.copy(object.baseScale);
-    pose.trail.direction.set(0, 0, 0);
-    pose.trail.length = 0;
-    scratch.align[o]!.identity();
-    scratch.spin[o]!.identity();
+    const motion = frame.motion;
+    frame.pose.position.copy(object.basePosition);
+    frame.pose.scale.copy(object.baseScale);
+    frame.pose.trail.direction.set(0, 0, 0);
+    frame.pose.trail.length = 0;
+    motion.position.copy(object.basePosition);
+    motion.velocity.set(0, 0, 0);
+    motion.tangent.set(0, 0, 0);
+    motion.path = null;
+    motion.progress = 0;
+    motion.clipStart = -Infinity;
+    frame.align.identity();
+    frame.spin.identity();
   }
   for (let k = 0; k < tracks.length; k++) {
     const track = tracks[k]!;
-    if (!sampleSchedule(track.clips, t, track.cursor, sample)) continue;
+    if (!sampleSchedule(track.clips, t, track.cursor, sample, track.action.hold)) continue;
     const clip = track.clips[sample.clip]!;
-    const progress = evaluateCurve(clip.curve, sample.local);
+    sample.start = clip.start;
+    sample.curve = clip.curve;
+    sampleCurve(clip.curve, sample, track.action.usesProgressRate === true && sample.localRate !== 0);
+    sample.progressRate *= sample.localRate;
     for (let n = 0; n < track.targets.length; n++) {
-      const o = track.targets[n]!;
-      const pose = poses[o]!;
-      switch (track.action) {
-        case 'motionPath':
-          if (clip.path) applyMotionPath(clip.path, clip.params as MotionPathParams, progress, pose, scratch.align[o]!);
-          break;
-        case 'rotate':
-          applyRotate(clip.params as RotateParams, progress, scratch.spin[o]!);
-          break;
-        case 'scale':
-          scratch.lattice[o]!.addSeparable(clip.separable![n]!, progress);
-          break;
-        case 'bend':
-          scratch.lattice[o]!.addDirectional(clip.directional![n]!, progress);
-          break;
-      }
+      track.action.apply(clip.prepared[n], sample, frames[track.targets[n]!]!);
     }
   }
-  for (let o = 0; o < poses.length; o++) {
+  for (let o = 0; o < frames.length; o++) {
+    const frame = frames[o]!;
+    frame.lattice.write(frame.pose.lattice);
     // world rotation = path alignment · base rotation · rotate clips (in the object's own frame)
-    scratch.lattice[o]!.write(poses[o]!.lattice);
-    poses[o]!.quaternion.copy(scratch.align[o]!).multiply(objects[o]!.baseQuaternion).multiply(scratch.spin[o]!);
+    frame.pose.quaternion.copy(frame.align).multiply(objects[o]!.baseQuaternion).multiply(frame.spin);
   }
   return poses;
 }

@@ -1,102 +1,99 @@
-// Sums the lattice displacements of all deforming clips on one object (paper §5: deformations
-// are "composited together by combining each vertex's translation vectors"). Every lattice action
-// is linear in its progress and is prepared once per document in a factored form, so a frame does
-// a few multiply-adds per clip and writes the 64 control points once per object:
-// - separable ramps (Scale): the x offset depends only on the x index, etc.: 3 × 4 numbers;
-// - directional ramps (Bend): one direction times a per-point amount: 64 numbers.
-import { LATTICE_POINTS } from './ffd';
+// Collects one object's lattice deformations during an evaluation, then writes the 64 control
+// point offsets once. Deformations from different Actions add up (paper §5: "composited together
+// by combining each vertex's translation vectors"). Two paths:
+// - the factored fast path: scalings about a centre. Their composition is an affine map per axis
+//   (x ↦ a·x + b), so the x offset of a point depends only on its x index: 3 × 4 numbers, however
+//   many Scale clips there are, and Scale clips multiply rather than add;
+// - general writers (Bend, and the principle deformers), each adding its own 64 displacements.
+import { restCoordinate, type LatticeBox } from './ffd';
 
-export interface SeparableRamp {
-  /** Offsets at progress 0, indexed [4 · axis + index along that axis]. */
-  base: Float32Array;
-  /** Change of the offsets from progress 0 to 1. */
-  delta: Float32Array;
-}
-
-export interface DirectionalRamp {
-  x: number;
-  y: number;
-  z: number;
-  /** Displacement along the direction at progress 1, per control point. */
-  amounts: Float32Array;
+/**
+ * A deformation prepared for one object, added to its lattice each frame. It carries its own
+ * per-frame amount (set before it is added): a number passed to a call is boxed.
+ */
+export interface LatticeWriter {
+  addTo(lattice: Float32Array): void;
+  /**
+   * Optionally, the fused pass: writes the separable offsets given as 12 coefficients
+   * ([4 · axis + index]) with its own displacement added, each point once. Returns false when it
+   * cannot, and the accumulator expands and adds instead.
+   */
+  writeOver?(lattice: Float32Array, separable: Float64Array): boolean;
 }
 
 const coefficients = new Float64Array(12);
 
-/** Collects one object's lattice ramps during an evaluation, then writes their sum once. */
 export class LatticeAccumulator {
-  private readonly separable: (SeparableRamp | null)[];
-  private readonly separableProgress: Float64Array;
-  private readonly directional: (DirectionalRamp | null)[];
-  private readonly directionalProgress: Float64Array;
-  private separableCount = 0;
-  private directionalCount = 0;
+  /** Rest coordinates of the lattice planes, [4 · axis + index]. */
+  private readonly rest = new Float64Array(12);
+  /** The composed per-axis affine map of the scalings: x ↦ scale[a] · x + shift[a]. */
+  private readonly scale = new Float64Array([1, 1, 1]);
+  private readonly shift = new Float64Array(3);
+  private scaled = false;
+  private readonly writers: (LatticeWriter | null)[];
+  private writerCount = 0;
   /** Whether the lattice written last time was non-zero, so a rest lattice is cleared only once. */
   private deformed = true;
 
-  constructor(separableCapacity: number, directionalCapacity: number) {
-    this.separable = new Array<SeparableRamp | null>(separableCapacity).fill(null);
-    this.separableProgress = new Float64Array(separableCapacity);
-    this.directional = new Array<DirectionalRamp | null>(directionalCapacity).fill(null);
-    this.directionalProgress = new Float64Array(directionalCapacity);
+  constructor(box: LatticeBox, writerCapacity: number) {
+    for (let a = 0; a < 3; a++) for (let q = 0; q < 4; q++) this.rest[4 * a + q] = restCoordinate(box, q * (a === 0 ? 1 : a === 1 ? 4 : 16), a);
+    this.writers = new Array<LatticeWriter | null>(writerCapacity).fill(null);
   }
 
-  addSeparable(ramp: SeparableRamp, progress: number): void {
-    this.separable[this.separableCount] = ramp;
-    this.separableProgress[this.separableCount++] = progress;
+  /** Composes a scaling by `factors` (xyz) about `center` after those added before it. */
+  scaleAbout(center: Float64Array, factors: Float64Array): void {
+    const { scale, shift } = this;
+    for (let a = 0; a < 3; a++) {
+      // p ↦ c + s (a p + b − c)
+      const s = factors[a]!, c = center[a]!;
+      scale[a] = s * scale[a]!;
+      shift[a] = s * (shift[a]! - c) + c;
+    }
+    this.scaled = true;
   }
 
-  addDirectional(ramp: DirectionalRamp, progress: number): void {
-    this.directional[this.directionalCount] = ramp;
-    this.directionalProgress[this.directionalCount++] = progress;
+  addWriter(writer: LatticeWriter): void {
+    if (this.writerCount === this.writers.length) throw new Error('LatticeAccumulator: more writers than the compiled capacity');
+    this.writers[this.writerCount++] = writer;
   }
 
-  /** Writes the summed offsets of the 64 control points (xyz each) into `lattice`, and starts over. */
+  /** Writes the offsets of the 64 control points (xyz each) into `lattice`, and starts over. */
   write(lattice: Float32Array): void {
-    if (this.separableCount === 0 && this.directionalCount === 0) {
+    if (!this.scaled && this.writerCount === 0) {
       if (this.deformed) lattice.fill(0);
       this.deformed = false;
       return;
     }
     this.deformed = true;
     const c = coefficients;
-    if (this.separableCount === 0) c.fill(0);
-    for (let r = 0; r < this.separableCount; r++) {
-      const { base, delta } = this.separable[r]!;
-      const progress = this.separableProgress[r]!;
-      if (r === 0) for (let i = 0; i < 12; i++) c[i] = base[i]! + progress * delta[i]!;
-      else for (let i = 0; i < 12; i++) c[i] = c[i]! + base[i]! + progress * delta[i]!;
+    for (let a = 0; a < 3; a++) {
+      const s = this.scale[a]! - 1, b = this.shift[a]!;
+      for (let q = 0; q < 4; q++) c[4 * a + q] = s * this.rest[4 * a + q]! + b;
     }
-    // The first directional ramp is folded into the one pass that expands the separable part,
-    // the commonest case (one bend), so each control point is written once.
-    const first = this.directionalCount > 0 ? this.directional[0]! : null;
-    const firstAmounts = first ? first.amounts : null;
-    const fp = first ? this.directionalProgress[0]! : 0;
-    const fx = first ? first.x * fp : 0, fy = first ? first.y * fp : 0, fz = first ? first.z * fp : 0;
-    let w = 0;
-    for (let k = 0, p = 0; k < 4; k++) {
-      const z = c[8 + k]!;
-      for (let j = 0; j < 4; j++) {
-        const y = c[4 + j]!;
-        for (let i = 0; i < 4; i++, p++) {
-          const amount = firstAmounts ? firstAmounts[p]! : 0;
-          lattice[w++] = c[i]! + fx * amount;
-          lattice[w++] = y + fy * amount;
-          lattice[w++] = z + fz * amount;
-        }
+    this.scale.fill(1);
+    this.shift.fill(0);
+    this.scaled = false;
+    let first = 0;
+    // The commonest case, one bend (with or without scaling), writes each control point once.
+    if (this.writerCount > 0 && this.writers[0]!.writeOver?.(lattice, c)) first = 1;
+    else expand(c, lattice);
+    for (let n = first; n < this.writerCount; n++) this.writers[n]!.addTo(lattice);
+    this.writerCount = 0;
+  }
+}
+
+/** Writes the separable offsets, [4 · axis + index], to all 64 control points. */
+function expand(c: Float64Array, lattice: Float32Array): void {
+  let w = 0;
+  for (let k = 0; k < 4; k++) {
+    const z = c[8 + k]!;
+    for (let j = 0; j < 4; j++) {
+      const y = c[4 + j]!;
+      for (let i = 0; i < 4; i++) {
+        lattice[w++] = c[i]!;
+        lattice[w++] = y;
+        lattice[w++] = z;
       }
     }
-    for (let d = 1; d < this.directionalCount; d++) {
-      const { x, y, z, amounts } = this.directional[d]!;
-      const progress = this.directionalProgress[d]!;
-      for (let p = 0, q = 0; p < LATTICE_POINTS; p++, q += 3) {
-        const amount = amounts[p]! * progress;
-        lattice[q] = lattice[q]! + x * amount;
-        lattice[q + 1] = lattice[q + 1]! + y * amount;
-        lattice[q + 2] = lattice[q + 2]! + z * amount;
-      }
-    }
-    this.separableCount = 0;
-    this.directionalCount = 0;
   }
 }

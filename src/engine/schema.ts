@@ -2,6 +2,8 @@
 // These zod schemas are both the TypeScript types and the validator used by io/restore.
 import { z } from 'zod';
 import modelCatalog from './model-catalog.json';
+import { id, vec3 } from './schema-parts';
+import { ACTION_TYPES, STYLIZATIONS } from './registry';
 
 export const SCENE_FORMAT = 'sway-scene';
 export const SCENE_VERSION = 1;
@@ -23,29 +25,16 @@ export const LIMITS = {
 
 export const MODEL_NAMES = Object.keys(modelCatalog) as [string, ...string[]];
 
-/** Scene coordinates: finite and bounded, so splines and lattices stay finite too. */
-export const MAX_COORDINATE = 1e5;
+export { MAX_COORDINATE, AXES, CENTERS } from './schema-parts';
+export type { Vec3, Axis, Center } from './schema-parts';
+export { ACTION_TYPES, STYLIZATIONS, type ActionType, type Stylization } from './registry';
 const finite = z.number();
-const coordinate = z.number().min(-MAX_COORDINATE).max(MAX_COORDINATE);
-const vec3 = z.tuple([coordinate, coordinate, coordinate]);
-const id = z.string().min(1).max(64);
 const name = z.string().max(LIMITS.nameLength);
 const color = z.string().regex(/^#[0-9a-fA-F]{6}$/, 'expected a colour like "#ff8800"');
 
-export const AXES = ['+X', '-X', '+Y', '-Y', '+Z', '-Z'] as const;
-export const CENTERS = ['topCenter', 'center', 'bottomCenter', 'freeform'] as const;
 export const EASINGS = ['slowInSlowOut', 'slowIn', 'slowOut', 'none'] as const;
 export const DIRECTIONS = ['forward', 'reverse'] as const;
-export const STYLIZATIONS = ['motionPath', 'scale', 'rotate', 'bend'] as const;
-/** paper §5.1.3: the Action node types (the mesh manipulations beyond Bend arrive with their presets). */
-export const ACTIONS = ['motionPath', 'scale', 'rotate', 'bend'] as const;
-
-export type Vec3 = z.infer<typeof vec3>;
-export type Axis = (typeof AXES)[number];
-export type Center = (typeof CENTERS)[number];
 export type EasingMode = (typeof EASINGS)[number];
-export type Stylization = (typeof STYLIZATIONS)[number];
-export type ActionType = (typeof ACTIONS)[number];
 
 /** paper §4.2.1 and §4.2.3: parameters every clip has. */
 export const easingSchema = z.object({
@@ -54,43 +43,8 @@ export const easingSchema = z.object({
   endSpeed: z.number().min(0).max(10).default(1),
 });
 
-export const motionPathParams = z.object({
-  pathId: id,
-  pathOffset: vec3.default([0, 0, 0]),
-  rotateToPath: z.boolean().default(false),
-  alignAxis: z.enum(AXES).default('+X'),
-});
-export const scaleParams = z.object({
-  startScale: z.tuple([z.number().min(0.01).max(100), z.number().min(0.01).max(100), z.number().min(0.01).max(100)]).default([1, 1, 1]),
-  endScale: z.tuple([z.number().min(0.01).max(100), z.number().min(0.01).max(100), z.number().min(0.01).max(100)]).default([1.5, 1.5, 1.5]),
-  scaleCenter: z.enum(CENTERS).default('center'),
-  /** Object-space point used when scaleCenter is freeform. */
-  scaleCenterPoint: vec3.default([0, 0, 0]),
-});
-export const rotateParams = z.object({
-  startRotation: z.tuple([z.number().min(-3600).max(3600), z.number().min(-3600).max(3600), z.number().min(-3600).max(3600)]).default([0, 0, 0]),
-  endRotation: z.tuple([z.number().min(-3600).max(3600), z.number().min(-3600).max(3600), z.number().min(-3600).max(3600)]).default([0, 360, 0]),
-});
-export const bendParams = z.object({
-  bendCenter: z.enum(CENTERS).default('bottomCenter'),
-  bendCenterPoint: vec3.default([0, 0, 0]),
-  bendDirection: z.enum([...AXES, 'freeform']).default('+X'),
-  bendDirectionVector: vec3.default([1, 0, 0]),
-  bendFactor: z.number().min(-10).max(10).default(0.5),
-});
-
-export const PARAM_SCHEMAS = {
-  motionPath: motionPathParams,
-  scale: scaleParams,
-  rotate: rotateParams,
-  bend: bendParams,
-} as const;
-
-export type MotionPathParams = z.infer<typeof motionPathParams>;
-export type ScaleParams = z.infer<typeof scaleParams>;
-export type RotateParams = z.infer<typeof rotateParams>;
-export type BendParams = z.infer<typeof bendParams>;
-export type ClipParams = MotionPathParams | ScaleParams | RotateParams | BendParams;
+/** A clip's parameters: validated by io/restore against the Action its track's cluster runs. */
+export type ClipParams = Record<string, unknown>;
 export type Easing = z.infer<typeof easingSchema>;
 
 export const clipSchema = z.object({
@@ -99,10 +53,10 @@ export const clipSchema = z.object({
   duration: z.number().positive().max(LIMITS.durationSeconds),
   direction: z.enum(DIRECTIONS).default('forward'),
   easing: easingSchema.default({ mode: 'slowInSlowOut', startSpeed: 1, endSpeed: 1 }),
-  // Validated against the track's stylization by io/restore, which knows the parent.
+  // Validated by io/restore against the Action the track's cluster runs, which it resolves first.
   params: z.record(z.string(), z.unknown()).default({}),
 });
-export type Clip<P extends ClipParams = ClipParams> = Omit<z.infer<typeof clipSchema>, 'params'> & { params: P };
+export type Clip = Omit<z.infer<typeof clipSchema>, 'params'> & { params: ClipParams };
 
 export const trackSchema = z.object({
   id,
@@ -152,7 +106,7 @@ export type CurvePoint = z.infer<typeof curvePointSchema>;
 const nodePosition = z.object({ x: finite, y: finite }).default({ x: 0, y: 0 });
 export const graphNodeSchema = z.discriminatedUnion('kind', [
   z.object({ id, kind: z.literal('animation'), position: nodePosition, curve: z.array(curvePointSchema).min(2).max(LIMITS.curvePoints) }),
-  z.object({ id, kind: z.literal('action'), position: nodePosition, action: z.enum(ACTIONS) }),
+  z.object({ id, kind: z.literal('action'), position: nodePosition, action: z.enum(ACTION_TYPES) }),
   z.object({ id, kind: z.literal('effect'), position: nodePosition, stylization: z.enum([...STYLIZATIONS, 'custom']) }),
 ]);
 export type GraphNode = z.infer<typeof graphNodeSchema>;

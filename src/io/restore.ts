@@ -1,19 +1,33 @@
 // The one restore path for untrusted scene documents (after Excalidraw's data/restore.ts):
-// files, pastes and share links all come through parseScene. It never throws. It returns either
-// a valid SceneDoc (with warnings for what it repaired) or the list of what was wrong, by JSON path.
+// files, pastes and share links all come through parseScene. It never throws.
+//
+// Input that is not a Sway scene at all (not JSON, no format tag, a version it cannot read) or
+// that breaks a hard limit is refused whole, with the list of what was wrong by JSON path. Anything
+// else loads: each element (object, group, path, graph, track, clip) is restored on its own, and
+// one that cannot be repaired is dropped with a warning naming it and why, while the rest of the
+// scene loads.
+import { z } from 'zod';
+import { resolveTrackCluster } from '../engine/cluster';
+import { clipParamsSchema, isStylization, STYLIZATIONS } from '../engine/registry';
 import {
-  PARAM_SCHEMAS,
+  clipSchema,
+  graphSchema,
+  groupSchema,
+  LIMITS,
+  objectSchema,
+  pathSchema,
   SCENE_FORMAT,
-  sceneSchema,
+  SCENE_VERSION,
+  settingsSchema,
+  trackSchema,
   type Clip,
   type ClipParams,
   type SceneDoc,
-  type Stylization,
   type Track,
 } from '../engine/schema';
-import { findClusterProblem } from '../engine/cluster';
 import { formatIssue, formatPath, describeValue, type JsonPath } from './issue-messages';
 import { migrate, type RawDoc } from './migrations';
+import { repairDuplicateIds } from './repair-ids';
 
 export const MAX_DOCUMENT_BYTES = 8 * 1024 * 1024;
 
@@ -22,15 +36,53 @@ export type ParseResult =
   | { ok: false; errors: string[] };
 
 const MAX_ERRORS = 50;
+/** Past this many, further repairs are counted, not listed: a hostile file cannot fill memory with them. */
+const MAX_WARNINGS = 1000;
 
 export function parseScene(input: unknown): ParseResult {
   try {
     return parseUnsafe(input);
-  } catch (error) {
+  } catch {
     // Belt and braces: a bug here must still produce a message, not a blank page.
-    return { ok: false, errors: [`(document): could not be read: ${String(error)}`] };
+    return { ok: false, errors: ['(document): could not be read: Sway hit an unexpected problem with this file'] };
   }
 }
+
+/** Where each restored element came from in the input, so messages name the original index. */
+interface Entry<T> {
+  item: T;
+  index: number;
+}
+
+class Report {
+  readonly warnings: string[] = [];
+  private unlisted = 0;
+  warn(message: string): void {
+    if (this.warnings.length < MAX_WARNINGS) this.warnings.push(message);
+    else this.unlisted++;
+  }
+  finish(): string[] {
+    return this.unlisted ? [...this.warnings, `… and ${this.unlisted} more repairs`] : this.warnings;
+  }
+}
+
+// The hard limits of a document, checked before any element is read: a list over its limit
+// refuses the document whole (zod checks a list's length before it reads the elements).
+const list = (max: number) => z.array(z.unknown()).max(max);
+const skeletonSchema = z.object({
+  objects: list(LIMITS.objects),
+  groups: list(LIMITS.groups).default([]),
+  paths: list(LIMITS.paths).default([]),
+  graphs: list(LIMITS.graphs).default([]),
+  tracks: list(LIMITS.tracks).default([]),
+});
+const NESTED_LIMITS: readonly [list: 'groups' | 'paths' | 'graphs' | 'tracks', key: string, max: number][] = [
+  ['groups', 'members', LIMITS.objects],
+  ['paths', 'points', LIMITS.pathPoints],
+  ['graphs', 'nodes', LIMITS.graphNodes],
+  ['graphs', 'edges', LIMITS.graphNodes * 4],
+  ['tracks', 'clips', LIMITS.clipsPerTrack],
+];
 
 function parseUnsafe(input: unknown): ParseResult {
   let raw = input;
@@ -54,18 +106,47 @@ function parseUnsafe(input: unknown): ParseResult {
   const migrated = migrate(rawDoc);
   if (!migrated.ok) return fail([migrated.error]);
 
-  // zod checks a list's length limit before it reads the elements, so huge lists fail fast.
-  const parsed = sceneSchema.safeParse(migrated.doc, { reportInput: true });
-  if (!parsed.success) return fail(parsed.error.issues.map((issue) => formatIssue(issue)));
+  const skeleton = skeletonSchema.safeParse(migrated.doc, { reportInput: true });
+  if (!skeleton.success) return fail(skeleton.error.issues.map((issue) => formatIssue(issue)));
+  const lists = skeleton.data;
+  const limitErrors: string[] = [];
+  for (const [listName, key, max] of NESTED_LIMITS) {
+    lists[listName].forEach((element, index) => {
+      const nested = isRecord(element) ? element[key] : undefined;
+      if (Array.isArray(nested) && nested.length > max) limitErrors.push(`${listName}[${index}].${key}: expected at most ${max} items, got ${nested.length}`);
+    });
+  }
+  if (limitErrors.length) return fail(limitErrors);
 
-  const warnings: string[] = [];
-  const errors: string[] = [];
-  const doc = parsed.data as SceneDoc;
-  repairDuplicateIds(doc, warnings);
-  const pathIds = new Set(doc.paths.map((p) => p.id));
-  doc.tracks = doc.tracks.map((track, index) => restoreTrack(track, index, pathIds, errors, warnings));
-  checkReferences(doc, errors, warnings);
-  return errors.length ? fail(errors) : { ok: true, doc, warnings };
+  const report = new Report();
+  const top = migrated.doc;
+  const name = restoreField(z.string().max(LIMITS.nameLength), top.name, 'Untitled', ['name'], report);
+  const settings = restoreSettings(top.settings, report);
+  const objects = restoreList(objectSchema, lists.objects, 'objects', 'object', report);
+  const groups = restoreList(groupSchema, lists.groups, 'groups', 'group', report);
+  const paths = restoreList(pathSchema, lists.paths, 'paths', 'path', report);
+  const graphs = restoreList(graphSchema, lists.graphs, 'graphs', 'graph', report);
+  repairDuplicateIds({ objects, groups, paths, graphs }, report);
+
+  const doc: SceneDoc = {
+    format: SCENE_FORMAT,
+    version: SCENE_VERSION,
+    name,
+    settings,
+    objects: objects.map((e) => e.item),
+    groups: groups.map((e) => e.item),
+    paths: paths.map((e) => e.item),
+    graphs: graphs.map((e) => e.item),
+    tracks: [],
+  };
+  restoreGroupMembers(doc, groups, report);
+  const tracks = lists.tracks.flatMap((raw, index) => {
+    const restored = restoreTrack(doc, raw, index, report);
+    return restored ? [{ item: restored.track, index, clipIndex: restored.clipIndex }] : [];
+  });
+  repairDuplicateIds({ tracks }, report);
+  doc.tracks = tracks.map((e) => e.item);
+  return { ok: true, doc, warnings: report.finish() };
 }
 
 function fail(errors: string[]): ParseResult {
@@ -74,107 +155,172 @@ function fail(errors: string[]): ParseResult {
   return { ok: false, errors: shown };
 }
 
-/** Renames later duplicates (`id` → `id-2`); references keep pointing at the first holder. */
-function repairDuplicateIds(doc: SceneDoc, warnings: string[]): void {
-  const rename = (items: { id: string }[], label: string, taken = new Set<string>()) => {
-    items.forEach((item, index) => {
-      if (!taken.has(item.id)) {
-        taken.add(item.id);
-        return;
-      }
-      let n = 2;
-      while (taken.has(`${item.id}-${n}`)) n++;
-      const fresh = `${item.id}-${n}`;
-      warnings.push(`${label}[${index}].id: "${item.id}" was used twice; renamed to "${fresh}"`);
-      item.id = fresh;
-      taken.add(fresh);
-    });
-  };
-  // Objects and groups share a namespace: a track's target names one of either.
-  const targets = new Set<string>();
-  rename(doc.objects, 'objects', targets);
-  rename(doc.groups, 'groups', targets);
-  rename(doc.paths, 'paths');
-  rename(doc.graphs, 'graphs');
-  rename(doc.tracks, 'tracks');
-  const clipIds = new Set<string>();
-  doc.tracks.forEach((track, t) => rename(track.clips, `tracks[${t}].clips`, clipIds));
-  doc.graphs.forEach((graph, g) => rename(graph.nodes, `graphs[${g}].nodes`));
+const isRecord = (value: unknown): value is Record<string, unknown> => typeof value === 'object' && value !== null && !Array.isArray(value);
+
+/** One problem line for a failed element: its first issue, and how many more there were. */
+function problemOf(error: z.ZodError, where: JsonPath): string {
+  const [first, ...rest] = error.issues;
+  const more = rest.length ? ` (and ${rest.length} more problem${rest.length === 1 ? '' : 's'})` : '';
+  return `${formatIssue(first!, where)}${more}`;
 }
 
-/** Validates each clip's parameters against its track's stylization, clamping out-of-range numbers. */
-function restoreTrack(track: Track, trackIndex: number, pathIds: ReadonlySet<string>, errors: string[], warnings: string[]): Track {
-  const clips = track.clips.map((clip, clipIndex) => {
-    const where: JsonPath = ['tracks', trackIndex, 'clips', clipIndex, 'params'];
-    const errorCount = errors.length;
-    const params = restoreParams(track.stylization, clip.params, where, errors, warnings);
-    if (track.stylization === 'motionPath' && errors.length === errorCount) {
-      const { pathId } = params as { pathId: string };
-      if (!pathIds.has(pathId)) errors.push(`${formatPath([...where, 'pathId'])}: no motion path "${pathId}" in this scene`);
-    }
-    return { ...clip, params } as Clip;
-  });
-  clips.sort((a, b) => a.start - b.start);
-  for (let i = 1; i < clips.length; i++) {
-    const previous = clips[i - 1]!;
-    const clip = clips[i]!;
-    if (clip.start < previous.start + previous.duration - 1e-9) {
-      errors.push(`tracks[${trackIndex}].clips: clip "${clip.id}" starts at ${clip.start}s, inside clip "${previous.id}" (${previous.start}s–${previous.start + previous.duration}s); clips of one track may not overlap`);
-    }
+function labelOf(kind: string, raw: unknown): string {
+  const id = isRecord(raw) && typeof raw.id === 'string' ? ` "${raw.id.slice(0, 64)}"` : '';
+  return `${kind}${id}`;
+}
+
+function restoreField<T>(schema: z.ZodType<T>, value: unknown, fallback: T, where: JsonPath, report: Report): T {
+  if (value === undefined) return fallback;
+  const result = schema.safeParse(value, { reportInput: true });
+  if (result.success) return result.data;
+  report.warn(`${problemOf(result.error, where)}; using ${JSON.stringify(fallback)}`);
+  return fallback;
+}
+
+function restoreSettings(value: unknown, report: Report): SceneDoc['settings'] {
+  const defaults = settingsSchema.parse({});
+  if (value === undefined) return defaults;
+  if (!isRecord(value)) {
+    report.warn(`settings: expected an object, got ${describeValue(value)}; using the defaults`);
+    return defaults;
   }
-  return { ...track, clips };
+  const shape = settingsSchema.shape;
+  return {
+    fps: restoreField(shape.fps, value.fps, defaults.fps, ['settings', 'fps'], report),
+    duration: restoreField(shape.duration, value.duration, defaults.duration, ['settings', 'duration'], report),
+  };
 }
 
-function restoreParams(stylization: Stylization, params: unknown, where: JsonPath, errors: string[], warnings: string[]): ClipParams {
-  const schema = PARAM_SCHEMAS[stylization];
-  let candidate = structuredClone(params ?? {}) as Record<string, unknown>;
-  for (let attempt = 0; attempt < 4; attempt++) {
-    const result = schema.safeParse(candidate, { reportInput: true });
-    if (result.success) return result.data as ClipParams;
-    const rangeIssues = result.error.issues.filter(
-      (issue) => (issue.code === 'too_small' || issue.code === 'too_big') && issue.origin === 'number',
-    );
-    if (rangeIssues.length !== result.error.issues.length || attempt === 3) {
-      for (const issue of result.error.issues) errors.push(formatIssue(issue, where));
-      break;
+/** Restores each element of a list on its own; one that does not validate is dropped with a warning. */
+function restoreList<T>(schema: z.ZodType<T>, raws: readonly unknown[], listName: string, kind: string, report: Report): Entry<T>[] {
+  const entries: Entry<T>[] = [];
+  raws.forEach((raw, index) => {
+    const result = schema.safeParse(raw, { reportInput: true });
+    if (result.success) entries.push({ item: result.data, index });
+    else report.warn(`${problemOf(result.error, [listName, index])}; dropped ${labelOf(kind, raw)}`);
+  });
+  return entries;
+}
+
+function restoreGroupMembers(doc: SceneDoc, groups: readonly Entry<SceneDoc['groups'][number]>[], report: Report): void {
+  const objectIds = new Set(doc.objects.map((o) => o.id));
+  for (const { item: group, index } of groups) {
+    const members = group.members.filter((member, m) => {
+      if (objectIds.has(member)) return true;
+      report.warn(`groups[${index}].members[${m}]: no object "${member}"; removed from the group`);
+      return false;
+    });
+    group.members = [...new Set(members)];
+  }
+}
+
+const trackShellSchema = trackSchema.extend({ stylization: z.string(), clips: z.array(z.unknown()) });
+
+/**
+ * A track with its clips: dropped whole when its stylization is unknown, its target is missing or
+ * its graph does not resolve; otherwise each clip is validated against the Action its cluster
+ * actually runs, and a clip that cannot be repaired is dropped.
+ */
+function restoreTrack(doc: SceneDoc, raw: unknown, index: number, report: Report): { track: Track; clipIndex: number[] } | null {
+  const where: JsonPath = ['tracks', index];
+  const shell = trackShellSchema.safeParse(raw, { reportInput: true });
+  if (!shell.success) {
+    report.warn(`${problemOf(shell.error, where)}; dropped ${labelOf('track', raw)}`);
+    return null;
+  }
+  const { stylization, clips: rawClips, ...rest } = shell.data;
+  const label = `track "${rest.id}"`;
+  if (!isStylization(stylization)) {
+    report.warn(`${formatPath([...where, 'stylization'])}: no stylization ${describeValue(stylization)} in this version of Sway (it knows ${STYLIZATIONS.join(', ')}); dropped ${label}`);
+    return null;
+  }
+  const targets = rest.target.kind === 'object' ? doc.objects : doc.groups;
+  if (!targets.some((t) => t.id === rest.target.id)) {
+    report.warn(`${formatPath([...where, 'target', 'id'])}: no ${rest.target.kind} "${rest.target.id}" in this scene; dropped ${label}`);
+    return null;
+  }
+  const resolution = resolveTrackCluster(doc, { graphId: rest.graphId, stylization });
+  if (!resolution.ok) {
+    report.warn(`${formatPath([...where, 'graphId'])}: ${resolution.problem}; dropped ${label}`);
+    return null;
+  }
+  const { action } = resolution.cluster;
+  const schema = clipParamsSchema(stylization, action);
+  const pathIds = new Set(doc.paths.map((p) => p.id));
+  const clips: Entry<Clip>[] = [];
+  rawClips.forEach((rawClip, clipIndex) => {
+    const clip = restoreClip(schema, rawClip, [...where, 'clips', clipIndex], report);
+    if (!clip) return;
+    if (action === 'motionPath' && !pathIds.has(clip.params.pathId as string)) {
+      report.warn(`${formatPath([...where, 'clips', clipIndex, 'params', 'pathId'])}: no motion path "${String(clip.params.pathId)}" in this scene; dropped clip "${clip.id}"`);
+      return;
     }
-    for (const issue of rangeIssues) {
+    clips.push({ item: clip, index: clipIndex });
+  });
+  clips.sort((a, b) => a.item.start - b.item.start);
+  const kept: Clip[] = [];
+  const clipIndex: number[] = [];
+  for (const { item: clip, index: original } of clips) {
+    const previous = kept[kept.length - 1];
+    if (previous && clip.start < previous.start + previous.duration - 1e-9) {
+      report.warn(
+        `${formatPath([...where, 'clips'])}: clip "${clip.id}" starts at ${clip.start}s, inside clip "${previous.id}" (${previous.start}s–${previous.start + previous.duration}s); clips of one track may not overlap, so it was dropped`,
+      );
+      continue;
+    }
+    kept.push(clip);
+    clipIndex.push(original);
+  }
+  return { track: { ...rest, stylization, clips: kept }, clipIndex };
+}
+
+function restoreClip(paramsSchema: z.ZodObject, raw: unknown, where: JsonPath, report: Report): Clip | null {
+  const result = clipSchema.safeParse(raw, { reportInput: true });
+  if (!result.success) {
+    report.warn(`${problemOf(result.error, where)}; dropped ${labelOf('clip', raw)}`);
+    return null;
+  }
+  const clip = result.data;
+  const params = restoreParams(paramsSchema, clip.params, [...where, 'params'], report);
+  if (!params.ok) {
+    report.warn(`${params.problem}; dropped clip "${clip.id}"`);
+    return null;
+  }
+  return { ...clip, params: params.value };
+}
+
+const CLAMP_ATTEMPTS = 4;
+
+/**
+ * Validates a clip's parameters against its cluster's schema. Unknown keys are left behind before
+ * anything is copied (so a deeply nested stray value costs nothing); numbers out of range are
+ * clamped to the limit with a warning; anything else fails.
+ */
+function restoreParams(schema: z.ZodObject, params: ClipParams, where: JsonPath, report: Report): { ok: true; value: ClipParams } | { ok: false; problem: string } {
+  // Known keys only, one level copied (parameters are at most vectors), so clamping never writes
+  // into the caller's input.
+  let candidate: Record<string, unknown> = {};
+  for (const key of Object.keys(schema.shape)) {
+    if (Object.hasOwn(params, key)) candidate[key] = Array.isArray(params[key]) ? [...(params[key] as unknown[])] : params[key];
+  }
+  for (let attempt = 0; attempt < CLAMP_ATTEMPTS; attempt++) {
+    const result = schema.safeParse(candidate, { reportInput: true });
+    if (result.success) return { ok: true, value: result.data as ClipParams };
+    const issues = result.error.issues;
+    const rangeOnly = issues.every((issue) => (issue.code === 'too_small' || issue.code === 'too_big') && issue.origin === 'number');
+    if (!rangeOnly || attempt === CLAMP_ATTEMPTS - 1) return { ok: false, problem: problemOf(result.error, where) };
+    candidate = { ...candidate };
+    for (const issue of issues) {
       const limit = Number(issue.code === 'too_small' ? issue.minimum : (issue as { maximum?: unknown }).maximum);
       setAt(candidate, issue.path, limit);
-      warnings.push(`${formatIssue(issue, where)}; set to ${limit}`);
+      report.warn(`${formatIssue(issue, where)}; set to ${limit}`);
     }
   }
-  // Only reached with errors recorded, so the document is rejected and these params are never used.
-  return candidate as unknown as ClipParams;
+  return { ok: false, problem: `${formatPath(where)}: could not be repaired` };
 }
 
 function setAt(target: Record<string, unknown>, path: ReadonlyArray<PropertyKey>, value: unknown): void {
   let node: Record<PropertyKey, unknown> = target;
   for (let i = 0; i < path.length - 1; i++) node = node[path[i] as string] as Record<PropertyKey, unknown>;
   node[path[path.length - 1] as string] = value;
-}
-
-function checkReferences(doc: SceneDoc, errors: string[], warnings: string[]): void {
-  const objectIds = new Set(doc.objects.map((o) => o.id));
-  const groupIds = new Set(doc.groups.map((g) => g.id));
-  const graphs = new Map(doc.graphs.map((g) => [g.id, g]));
-  doc.groups.forEach((group, g) => {
-    const members = group.members.filter((member, m) => {
-      if (objectIds.has(member)) return true;
-      warnings.push(`groups[${g}].members[${m}]: no object "${member}"; removed from the group`);
-      return false;
-    });
-    group.members = [...new Set(members)];
-  });
-  doc.tracks.forEach((track, t) => {
-    const known = track.target.kind === 'object' ? objectIds : groupIds;
-    if (!known.has(track.target.id)) {
-      errors.push(`tracks[${t}].target.id: no ${track.target.kind} "${track.target.id}" in this scene`);
-    }
-    if (track.graphId !== null) {
-      const graph = graphs.get(track.graphId);
-      const problem = graph ? findClusterProblem(graph, track.stylization) : `no graph "${track.graphId}" in this scene`;
-      if (problem) errors.push(`tracks[${t}].graphId: ${problem}`);
-    }
-  });
 }

@@ -1,6 +1,7 @@
 // Clip edits: small pure functions (doc, args) → doc, tested without React. An edit that
 // cannot be made (it would overlap clips, say) returns the same document object, unchanged.
-import { presetDefaults } from '../engine/presets';
+import { trackCluster } from '../engine/cluster';
+import { defaultClipParams, effectModule, type ActionType } from '../engine/registry';
 import type { Clip, ClipParams, Easing, SceneDoc, Stylization, Track } from '../engine/schema';
 
 export type Target = Track['target'];
@@ -74,22 +75,35 @@ export function sameTarget(a: Target, b: Target): boolean {
   return a.kind === b.kind && a.id === b.id;
 }
 
-/** The first track of `target` with `stylization` where the range is free, or null. */
-export function trackWithRoom(doc: SceneDoc, target: Target, stylization: Stylization, start: number, duration: number, prefer?: string): Track | null {
-  const candidates = doc.tracks.filter((t) => sameTarget(t.target, target) && t.stylization === stylization);
+/**
+ * The first track of `target` with `stylization` where the range is free, or null. With a
+ * `graphId` (null: the preset's own cluster), only tracks running that graph, so a clip's
+ * parameters always fit the Action of the track it lands on.
+ */
+export function trackWithRoom(
+  doc: SceneDoc, target: Target, stylization: Stylization, start: number, duration: number, prefer?: string, graphId?: string | null,
+): Track | null {
+  const candidates = doc.tracks.filter(
+    (t) => sameTarget(t.target, target) && t.stylization === stylization && (graphId === undefined || t.graphId === graphId),
+  );
   const preferred = candidates.find((t) => t.id === prefer);
   if (preferred && fitsInTrack(preferred, start, duration)) return preferred;
   return candidates.find((t) => fitsInTrack(t, start, duration)) ?? null;
 }
 
-/** Puts `clip` on a track of `target` with its stylization where it fits, making a new track if none has room. */
-function placeClip(doc: SceneDoc, target: Target, stylization: Stylization, clip: Clip, preferTrackId?: string, taken?: Set<string>): SceneDoc {
-  const track = trackWithRoom(doc, target, stylization, clip.start, clip.duration, preferTrackId);
+/**
+ * Puts `clip` on a track of `target` with its stylization and graph where it fits, making a new
+ * track (running the same graph) if none has room.
+ */
+function placeClip(
+  doc: SceneDoc, target: Target, stylization: Stylization, clip: Clip, preferTrackId?: string, taken?: Set<string>, graphId: string | null = null,
+): SceneDoc {
+  const track = trackWithRoom(doc, target, stylization, clip.start, clip.duration, preferTrackId, graphId);
   if (track) {
     const trackIndex = doc.tracks.indexOf(track);
     return replaceTrack(doc, trackIndex, { ...track, clips: [...track.clips, clip] });
   }
-  const fresh: Track = { id: freshId(doc, `${target.id}-${stylization}`, taken), target, stylization, graphId: null, muted: false, clips: [clip] };
+  const fresh: Track = { id: freshId(doc, `${target.id}-${stylization}`, taken), target, stylization, graphId, muted: false, clips: [clip] };
   return { ...doc, tracks: [...doc.tracks, fresh] };
 }
 
@@ -111,9 +125,13 @@ export function addClip(doc: SceneDoc, args: AddClipArgs): { doc: SceneDoc; clip
   const start = Math.max(0, args.start);
   const duration = args.duration ?? 1;
   let next = doc;
-  const defaults = presetDefaults(args.stylization);
+  // Dropped on a track: that track's cluster decides the Action, and so the parameters.
+  const dropTrack = doc.tracks.find((t) => t.id === args.trackId && sameTarget(t.target, args.target) && t.stylization === args.stylization);
+  const graphId = dropTrack?.graphId ?? null;
+  const action = dropTrack ? trackCluster(doc, dropTrack).action : (effectModule(args.stylization).action as ActionType);
+  const defaults = defaultClipParams(args.stylization, action);
   let params: ClipParams = defaults;
-  if (args.stylization === 'motionPath') {
+  if (action === 'motionPath') {
     const [first] = targetObjectIds(doc, args.target);
     const origin = doc.objects.find((o) => o.id === first)?.position ?? [0, 0, 0];
     const pathId = freshId(doc, 'path');
@@ -122,11 +140,11 @@ export function addClip(doc: SceneDoc, args: AddClipArgs): { doc: SceneDoc; clip
       ...next,
       paths: [...next.paths, { id: pathId, name: `${name} path`, points: [origin, [origin[0] + 1.5, origin[1] + 1, origin[2]], [origin[0] + 3, origin[1], origin[2]]], smoothness: 0.5, closed: false }],
     };
-    params = { ...(defaults as object), pathId } as ClipParams;
+    params = { ...defaults, pathId };
   }
   const clipId = freshId(next, args.stylization);
   const clip: Clip = { id: clipId, start, duration, direction: 'forward', easing: { mode: 'slowInSlowOut', startSpeed: 1, endSpeed: 1 }, params };
-  return { doc: placeClip(next, args.target, args.stylization, clip, args.trackId), clipId };
+  return { doc: placeClip(next, args.target, args.stylization, clip, args.trackId, undefined, graphId), clipId };
 }
 
 export function targetObjectIds(doc: SceneDoc, target: Target): string[] {
@@ -136,7 +154,7 @@ export function targetObjectIds(doc: SceneDoc, target: Target): string[] {
 /**
  * Moves clips by `delta` seconds, all or none: refused (same doc) if any would start before 0
  * or overlap a clip that is not moving. With one clip, `toTrackId` moves it to another track of
- * the same stylization.
+ * the same stylization running the same graph.
  */
 export function moveClips(doc: SceneDoc, clipIds: readonly string[], delta: number, toTrackId?: string): SceneDoc {
   const ids = new Set(clipIds);
@@ -145,7 +163,7 @@ export function moveClips(doc: SceneDoc, clipIds: readonly string[], delta: numb
   const destination = toTrackId ? doc.tracks.find((t) => t.id === toTrackId) : undefined;
   if (destination && located.length === 1 && destination.id !== located[0]!.track.id) {
     const { track, clip } = located[0]!;
-    if (destination.stylization !== track.stylization) return doc;
+    if (destination.stylization !== track.stylization || destination.graphId !== track.graphId) return doc;
     const start = clip.start + delta;
     if (!fitsInTrack(destination, start, clip.duration)) return doc;
     const tracks = doc.tracks.map((t) => {
@@ -216,6 +234,8 @@ export interface ClipboardEntry {
   trackId: string;
   target: Target;
   stylization: Stylization;
+  /** The graph its track ran (null: the preset's), so a pasted clip lands where its parameters fit. */
+  graphId: string | null;
   clip: Clip;
 }
 
@@ -223,7 +243,7 @@ export function copyClips(doc: SceneDoc, clipIds: readonly string[]): ClipboardE
   return clipIds
     .map((id) => findClip(doc, id))
     .filter((l): l is ClipLocation => l !== null)
-    .map(({ track, clip }) => ({ trackId: track.id, target: track.target, stylization: track.stylization, clip: structuredClone(clip) }));
+    .map(({ track, clip }) => ({ trackId: track.id, target: track.target, stylization: track.stylization, graphId: track.graphId, clip: structuredClone(clip) }));
 }
 
 /**
@@ -243,7 +263,7 @@ export function pasteClips(doc: SceneDoc, entries: readonly ClipboardEntry[], at
     const id = freshId(next, entry.stylization, taken);
     clipIds.push(id);
     const clip: Clip = { ...structuredClone(entry.clip), id, start: Math.max(0, at + entry.clip.start - earliest) };
-    next = placeClip(next, entry.target, entry.stylization, clip, entry.trackId, taken);
+    next = placeClip(next, entry.target, entry.stylization, clip, entry.trackId, taken, entry.graphId);
   }
   return { doc: next, clipIds };
 }

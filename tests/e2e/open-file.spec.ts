@@ -2,25 +2,38 @@ import { expect, test } from '@playwright/test';
 import { findColour, openApp, openFile, setTime } from './canvas';
 import demo from '../../src/io/demo-scene.json' with { type: 'json' };
 
-test('a malformed file shows what is wrong, by path, and leaves the scene untouched', async ({ page }) => {
+test('a file with a broken clip loads the rest, names what was dropped, and undo brings the old scene back', async ({ page }) => {
   await openApp(page);
   await setTime(page, 1);
   const before = await findColour(page, 'red');
 
   const broken = structuredClone(demo) as Record<string, any>;
   broken.name = 'Broken';
-  broken.tracks[0].clips[0].duration = -3;
+  broken.tracks[0].clips[0].duration = -3; // the ball's motion path clip
   await openFile(page, 'broken.json', JSON.stringify(broken));
-  const alert = page.getByRole('alert');
-  await expect(alert).toContainText('Could not open “broken.json”. Your scene was not changed.');
-  await expect(alert).toContainText('tracks[0].clips[0].duration: expected a positive number, got -3');
+  const report = page.getByRole('status').filter({ hasText: 'Opened' });
+  await expect(report).toContainText('Opened “broken.json” with 1 repair.');
+  await expect(report).toContainText('tracks[0].clips[0].duration: expected a positive number, got -3; dropped clip "ball-path-1"');
+  await expect(page.getByText('Broken')).toBeVisible();
+  // Without its motion path the ball stays where it stands: far from where the demo had it at 1 s.
+  const withoutPath = await findColour(page, 'red');
+  expect(Math.abs(withoutPath.x - before.x)).toBeGreaterThan(20);
 
+  // A partial load is one undo step.
+  await page.getByRole('button', { name: 'Dismiss' }).click();
+  await page.getByRole('button', { name: 'Undo' }).click();
   await expect(page.getByText('Bouncing ball')).toBeVisible();
-  const after = await findColour(page, 'red');
-  expect(Math.abs(after.x - before.x)).toBeLessThan(2);
+  await setTime(page, 1);
+  const back = await findColour(page, 'red');
+  expect(Math.abs(back.x - before.x)).toBeLessThan(2);
+});
 
+test('text that is not a scene is refused whole and leaves the scene untouched', async ({ page }) => {
+  await openApp(page);
   await openFile(page, 'notes.json', '{"format": "sway-scene", "version": 1, "objects": [ oops');
+  await expect(page.getByRole('alert')).toContainText('Could not open “notes.json”. Your scene was not changed.');
   await expect(page.getByRole('alert')).toContainText('is not valid JSON');
+  await expect(page.getByText('Bouncing ball')).toBeVisible();
   await page.getByRole('button', { name: 'Dismiss' }).click();
   await expect(page.getByRole('alert')).toHaveCount(0);
 });
@@ -40,7 +53,7 @@ test('a valid file replaces the scene, and undo brings the old one back', async 
   await expect(page.getByRole('complementary', { name: 'Objects' }).getByRole('button', { name: /Fish/ })).toHaveCount(1);
 });
 
-test('a huge file is refused before it is read; unknown models and wrong types are named by path', async ({ page }) => {
+test('a huge file is refused before it is read; objects with an unknown model or a wrong type are dropped by path', async ({ page }) => {
   await openApp(page);
   await openFile(page, 'huge.json', ' '.repeat(9 * 1024 * 1024));
   await expect(page.getByRole('alert')).toContainText('(file): is 9.0 MB, more than the 8 MB a scene may be');
@@ -50,7 +63,11 @@ test('a huge file is refused before it is read; unknown models and wrong types a
   bad.objects[1].model = 'teapot';
   bad.objects[2].position = [0, 'high', 0];
   await openFile(page, 'bad-objects.json', JSON.stringify(bad));
-  await expect(page.getByRole('alert')).toContainText('objects[1].model: expected "ball" or "duck" or "fish" or "floor", got "teapot"');
-  await expect(page.getByRole('alert')).toContainText('objects[2].position[1]: expected a number, got "high"');
-  await expect(page.getByText('Bouncing ball')).toBeVisible();
+  const report = page.getByRole('status').filter({ hasText: 'Opened' });
+  await expect(report).toContainText('objects[1].model: expected "ball" or "duck" or "fish" or "floor", got "teapot"; dropped object "ball"');
+  await expect(report).toContainText('objects[2].position[1]: expected a number, got "high"; dropped object "fish"');
+  await expect(report).toContainText('tracks[0].target.id: no object "ball" in this scene; dropped track "ball-path"');
+  const objects = page.getByRole('complementary', { name: 'Objects' });
+  await expect(objects.getByRole('button', { name: /Floor/ })).toHaveCount(1);
+  await expect(objects.getByRole('button', { name: /Ball|Fish/ })).toHaveCount(0);
 });

@@ -1,6 +1,7 @@
 // The one restore path for untrusted documents (io/restore.ts): it never throws, repairs what it
 // safely can (with a warning) and otherwise names what is wrong by JSON path.
 import { describe, expect, it } from 'vitest';
+import { readFileSync } from 'node:fs';
 import { MAX_DOCUMENT_BYTES, parseScene, type ParseResult } from '../../src/io/restore';
 import { evaluate } from '../../src/engine/evaluate';
 import { presetGraph } from '../../src/engine/cluster';
@@ -80,39 +81,94 @@ describe('inputs that are not a scene at all', () => {
   });
 });
 
-describe('invalid fields', () => {
+describe('an element that cannot be repaired is dropped, with a warning naming it and why', () => {
+  /** The warnings of an accepted document. */
+  const warningsOf = (input: unknown) => accepted(input).warnings;
+
   it.each([
-    ['NaN', NaN, 'objects[0].position[1]: expected a number, got NaN'],
-    ['Infinity', Infinity, 'objects[0].position[1]: expected a number, got Infinity'],
-    ['-Infinity', -Infinity, 'objects[0].position[1]: expected a number, got -Infinity'],
-    ['text', '2', 'objects[0].position[1]: expected a number, got "2"'],
-  ])('rejects %s in a number field', (_, value, message) => {
-    expect(errorsOf(rawScene({ objects: [object('a', 'duck', { position: [0, value, 0] })] }))).toEqual([message]);
+    ['NaN', NaN, 'objects[0].position[1]: expected a number, got NaN; dropped object "a"'],
+    ['Infinity', Infinity, 'objects[0].position[1]: expected a number, got Infinity; dropped object "a"'],
+    ['-Infinity', -Infinity, 'objects[0].position[1]: expected a number, got -Infinity; dropped object "a"'],
+    ['text', '2', 'objects[0].position[1]: expected a number, got "2"; dropped object "a"'],
+  ])('an object with %s in a number field, while the rest of the scene loads', (_, value, message) => {
+    const { doc, warnings } = accepted(rawScene({ objects: [object('a', 'duck', { position: [0, value, 0] }), object('b')] }));
+    expect(warnings).toEqual([message]);
+    expect(doc.objects.map((o) => o.id)).toEqual(['b']);
   });
 
-  it('rejects wrong types with the path and what was expected', () => {
-    expect(errorsOf(rawScene({ objects: [object('a', 'duck', { name: 5 })] }))).toEqual(['objects[0].name: expected text, got 5']);
-    expect(errorsOf(rawScene({ objects: {} }))).toEqual(['objects: expected a list, got an object']);
-    expect(errorsOf(withBend((d) => { d.tracks[0]!.muted = 'yes'; }))).toEqual(['tracks[0].muted: expected true or false, got "yes"']);
-    expect(errorsOf(rawScene({ objects: [object('a', 'teapot')] }))).toEqual([expect.stringMatching(/^objects\[0\]\.model: expected "ball" or "duck" or "fish" or "floor", got "teapot"$/)]);
-    expect(errorsOf(rawScene({ objects: [object('a', 'duck', { color: 'red' })] }))).toEqual([expect.stringMatching(/^objects\[0\]\.color: .*"#ff8800".*got "red"$/)]);
+  it('names the path and what was expected for wrong types', () => {
+    expect(warningsOf(rawScene({ objects: [object('a', 'duck', { name: 5 })] }))).toEqual(['objects[0].name: expected text, got 5; dropped object "a"']);
+    expect(warningsOf(rawScene({ objects: [object('a', 'teapot')] }))).toEqual([expect.stringMatching(/^objects\[0\]\.model: expected "ball" or "duck" or "fish" or "floor", got "teapot"; dropped object "a"$/)]);
+    expect(warningsOf(rawScene({ objects: [object('a', 'duck', { color: 'red' })] }))).toEqual([expect.stringMatching(/^objects\[0\]\.color: .*"#ff8800".*got "red"; dropped object "a"$/)]);
+    expect(warningsOf(rawScene({ objects: [object('a', 'duck', { color: 'red', name: 5 })] }))).toEqual([expect.stringMatching(/^objects\[0\]\.name: .* \(and 1 more problem\); dropped object "a"$/)]);
   });
 
-  it('rejects a negative clip duration with a precise message', () => {
-    expect(errorsOf(withBend((d) => { clip0(d).duration = -3; }))).toEqual(['tracks[0].clips[0].duration: expected a positive number, got -3']);
+  it('a track with a wrong field is dropped, and a track of a dropped object with it', () => {
+    const { doc, warnings } = accepted(withBend((d) => { d.tracks[0]!.muted = 'yes'; }));
+    expect(doc.tracks).toEqual([]);
+    expect(warnings).toEqual(['tracks[0].muted: expected true or false, got "yes"; dropped track "t"']);
+    const orphan = accepted(withBend((d) => { (d.objects as Raw[])[0]!.model = 'teapot'; }));
+    expect(orphan.doc.tracks).toEqual([]);
+    expect(orphan.warnings[1]).toBe('tracks[0].target.id: no object "a" in this scene; dropped track "t"');
   });
 
-  it('rejects text over a field’s length limit, quoting only its start', () => {
-    const [message] = errorsOf(rawScene({ objects: [object('a', 'duck', { name: 'n'.repeat(121) })] }));
-    expect(message).toBe(`objects[0].name: expected at most 120 characters, got "${'n'.repeat(40)}…"`);
+  it('a clip with a negative duration is dropped, the rest of its track stays', () => {
+    const raw = withBend((d) => { d.tracks[0]!.clips = [linearClip('bad', 0, -3, {}), linearClip('good', 2, 1, {})]; });
+    const { doc, warnings } = accepted(raw);
+    expect(warnings).toEqual(['tracks[0].clips[0].duration: expected a positive number, got -3; dropped clip "bad"']);
+    expect(doc.tracks[0]!.clips.map((c) => c.id)).toEqual(['good']);
   });
 
+  it('quotes only the start of text over a field’s length limit', () => {
+    const [message] = warningsOf(rawScene({ objects: [object('a', 'duck', { name: 'n'.repeat(121) })] }));
+    expect(message).toBe(`objects[0].name: expected at most 120 characters, got "${'n'.repeat(40)}…"; dropped object "a"`);
+  });
+
+  it('a wrong type in a clip parameter is not clamped: the clip is dropped', () => {
+    expect(warningsOf(withBend((d) => { (clip0(d).params as Raw).bendFactor = 'lots'; }))).toEqual([
+      'tracks[0].clips[0].params.bendFactor: expected a number, got "lots"; dropped clip "c"',
+    ]);
+  });
+
+  it('a track with a stylization this Sway does not know is dropped, by name', () => {
+    const { doc, warnings } = accepted(withBend((d) => { d.tracks.push(track('w', 'wobble', 'a', [linearClip('w1', 0, 1, {})])); }));
+    expect(doc.tracks.map((t) => t.id)).toEqual(['t']);
+    expect(warnings).toEqual([expect.stringMatching(/^tracks\[1\]\.stylization: no stylization "wobble" in this version of Sway \(it knows motionPath, .*\); dropped track "w"$/)]);
+  });
+
+  it('a graph node naming an unknown Action drops the graph, and the tracks running it', () => {
+    const raw = withBend((d) => {
+      const graph = presetGraph('bend', 'g') as unknown as { nodes: Raw[] };
+      graph.nodes[1]!.action = 'explode';
+      d.graphs = [graph];
+      d.tracks[0]!.graphId = 'g';
+    });
+    const { doc, warnings } = accepted(raw);
+    expect(doc.graphs).toEqual([]);
+    expect(doc.tracks).toEqual([]);
+    expect(warnings[0]).toMatch(/^graphs\[0\]\.nodes\[1\]\.action: expected .*"bend".*, got "explode"; dropped graph "g"$/);
+    expect(warnings[1]).toBe('tracks[0].graphId: no graph "g" in this scene; dropped track "t"');
+  });
+
+  it('bad settings and name fall back to the defaults', () => {
+    const { doc, warnings } = accepted(withBend((d) => { d.settings = { fps: 0, duration: 6 }; d.name = 7; }));
+    expect(doc.settings).toEqual({ fps: 30, duration: 6 });
+    expect(doc.name).toBe('Untitled');
+    expect(warnings).toEqual(['name: expected text, got 7; using "Untitled"', 'settings.fps: expected a number ≥ 1, got 0; using 30']);
+  });
+});
+
+describe('input that is not a Sway scene, or breaks a hard limit, is refused whole', () => {
   it('lists at most 50 problems and says how many more there are', () => {
-    const objects = Array.from({ length: 60 }, (_, i) => object(`o${i}`, 'duck', { color: 'red' }));
-    const errors = errorsOf(rawScene({ objects }));
+    const paths = Array.from({ length: 60 }, (_, i) => ({ id: `p${i}`, name: 'p', points: Array.from({ length: 2001 }, () => [0, 0, 0]) }));
+    const errors = errorsOf(rawScene({ paths }));
     expect(errors).toHaveLength(51);
-    expect(errors[0]).toMatch(/^objects\[0\]\.color: /);
+    expect(errors[0]).toMatch(/^paths\[0\]\.points: expected at most 2000 items/);
     expect(errors[50]).toBe('… and 10 more problems');
+  });
+
+  it('refuses a top-level list of the wrong type', () => {
+    expect(errorsOf(rawScene({ objects: {} }))).toEqual(['objects: expected a list, got an object']);
   });
 });
 
@@ -186,22 +242,21 @@ describe('repairs, each with a warning', () => {
     expect(warnings).toEqual(['groups[0].members[1]: no object "ghost"; removed from the group']);
   });
 
-  it('does not clamp a wrong type in a clip parameter: that is an error', () => {
-    expect(errorsOf(withBend((d) => { (clip0(d).params as Raw).bendFactor = 'lots'; }))).toEqual([
-      'tracks[0].clips[0].params.bendFactor: expected a number, got "lots"',
-    ]);
-  });
 });
 
 describe('references and timing', () => {
-  it('rejects a track targeting a missing object or group', () => {
-    expect(errorsOf(withBend((d) => { d.tracks[0]!.target = { kind: 'object', id: 'ghost' }; }))).toEqual(['tracks[0].target.id: no object "ghost" in this scene']);
-    expect(errorsOf(withBend((d) => { d.tracks[0]!.target = { kind: 'group', id: 'a' }; }))).toEqual(['tracks[0].target.id: no group "a" in this scene']);
+  const dropped = (input: unknown) => accepted(input);
+
+  it('drops a track targeting a missing object or group', () => {
+    expect(dropped(withBend((d) => { d.tracks[0]!.target = { kind: 'object', id: 'ghost' }; })).warnings).toEqual(['tracks[0].target.id: no object "ghost" in this scene; dropped track "t"']);
+    expect(dropped(withBend((d) => { d.tracks[0]!.target = { kind: 'group', id: 'a' }; })).warnings).toEqual(['tracks[0].target.id: no group "a" in this scene; dropped track "t"']);
   });
 
-  it('rejects a motion path clip naming a missing path', () => {
+  it('drops a motion path clip naming a missing path', () => {
     const raw = rawScene({ objects: [object('a')], tracks: [track('t', 'motionPath', 'a', [linearClip('c', 0, 1, { pathId: 'nowhere' })])] });
-    expect(errorsOf(raw)).toEqual(['tracks[0].clips[0].params.pathId: no motion path "nowhere" in this scene']);
+    const { doc, warnings } = dropped(raw);
+    expect(warnings).toEqual(['tracks[0].clips[0].params.pathId: no motion path "nowhere" in this scene; dropped clip "c"']);
+    expect(doc.tracks[0]!.clips).toEqual([]);
   });
 
   it('names the missing path by the clip’s index in the document, even when clips are out of order', () => {
@@ -210,29 +265,72 @@ describe('references and timing', () => {
       paths: [{ id: 'p', name: 'p', points: [[0, 0, 0], [1, 0, 0]] }],
       tracks: [track('t', 'motionPath', 'a', [linearClip('late', 5, 1, { pathId: 'p' }), linearClip('early', 0, 1, { pathId: 'nowhere' })])],
     });
-    expect(errorsOf(raw)).toEqual(['tracks[0].clips[1].params.pathId: no motion path "nowhere" in this scene']);
+    const { doc, warnings } = dropped(raw);
+    expect(warnings).toEqual(['tracks[0].clips[1].params.pathId: no motion path "nowhere" in this scene; dropped clip "early"']);
+    expect(doc.tracks[0]!.clips.map((c) => c.id)).toEqual(['late']);
   });
 
   it('reports a motion path clip without a path once', () => {
     const raw = rawScene({ objects: [object('a')], tracks: [track('t', 'motionPath', 'a', [linearClip('c', 0, 1, {})])] });
-    expect(errorsOf(raw)).toEqual(['tracks[0].clips[0].params.pathId: expected text, got nothing']);
+    expect(dropped(raw).warnings).toEqual(['tracks[0].clips[0].params.pathId: expected text, got nothing; dropped clip "c"']);
   });
 
-  it('rejects overlapping clips on one track, and accepts touching ones in any order', () => {
+  it('drops the later of two overlapping clips on one track, and accepts touching ones in any order', () => {
     const overlapping = withBend((d) => { d.tracks[0]!.clips = [linearClip('x', 0, 1, {}), linearClip('y', 0.5, 1, {})]; });
-    expect(errorsOf(overlapping)).toEqual(['tracks[0].clips: clip "y" starts at 0.5s, inside clip "x" (0s–1s); clips of one track may not overlap']);
+    const { doc, warnings } = dropped(overlapping);
+    expect(warnings).toEqual(['tracks[0].clips: clip "y" starts at 0.5s, inside clip "x" (0s–1s); clips of one track may not overlap, so it was dropped']);
+    expect(doc.tracks[0]!.clips.map((c) => c.id)).toEqual(['x']);
     const touching = withBend((d) => { d.tracks[0]!.clips = [linearClip('y', 1, 1, {}), linearClip('x', 0, 1, {})]; });
     expect(accepted(touching).doc.tracks[0]!.clips.map((c) => c.id)).toEqual(['x', 'y']);
   });
 
-  it('rejects a broken graph reference', () => {
-    expect(errorsOf(withBend((d) => { d.tracks[0]!.graphId = 'nope'; }))).toEqual(['tracks[0].graphId: no graph "nope" in this scene']);
+  it('drops a track whose graph is missing or does not resolve', () => {
+    expect(dropped(withBend((d) => { d.tracks[0]!.graphId = 'nope'; })).warnings).toEqual(['tracks[0].graphId: no graph "nope" in this scene; dropped track "t"']);
     const wrongKind = withBend((d) => { d.graphs = [presetGraph('scale', 'g')]; d.tracks[0]!.graphId = 'g'; });
-    expect(errorsOf(wrongKind)).toEqual(['tracks[0].graphId: graph "g" runs scale, but the track is bend']);
+    expect(dropped(wrongKind).warnings).toEqual(['tracks[0].graphId: graph "g" runs scale, but the track is bend; dropped track "t"']);
     const unwired = withBend((d) => { d.graphs = [{ ...presetGraph('bend', 'g'), edges: [] }]; d.tracks[0]!.graphId = 'g'; });
-    expect(errorsOf(unwired)).toEqual(['tracks[0].graphId: graph "g": no Action node is connected to the Effect node']);
+    expect(dropped(unwired).warnings).toEqual(['tracks[0].graphId: graph "g": no Action node is connected to the Effect node; dropped track "t"']);
     const wired = withBend((d) => { d.graphs = [presetGraph('bend', 'g')]; d.tracks[0]!.graphId = 'g'; });
     expect(accepted(wired).doc.tracks[0]!.graphId).toBe('g');
+  });
+});
+
+describe('clip parameters are keyed by the Action the cluster runs', () => {
+  it('a bend track whose graph swaps Bend for Rotate keeps its clips and their timing, with Rotate’s parameters', () => {
+    const raw = withBend((d) => {
+      const graph = presetGraph('bend', 'g') as unknown as { nodes: Raw[] };
+      graph.nodes[1]!.action = 'rotate';
+      d.graphs = [graph];
+      d.tracks[0]!.graphId = 'g';
+      d.tracks[0]!.clips = [linearClip('c', 0.5, 2, { bendFactor: 1, endRotation: [0, 90, 0] })];
+    });
+    const { doc } = accepted(raw);
+    const clip = doc.tracks[0]!.clips[0]!;
+    expect([clip.start, clip.duration]).toEqual([0.5, 2]);
+    // Validated as Rotate: its defaults filled in, Bend's parameter left behind.
+    expect(clip.params).toEqual({ startRotation: [0, 0, 0], endRotation: [0, 90, 0] });
+    const q = evaluate(doc, 2.5)[0]!.quaternion;
+    expect((2 * Math.atan2(q.y, q.w) * 180) / Math.PI).toBeCloseTo(90, 6);
+  });
+
+  it('an out-of-range Rotate parameter on that swapped track is clamped by Rotate’s range', () => {
+    const raw = withBend((d) => {
+      const graph = presetGraph('bend', 'g') as unknown as { nodes: Raw[] };
+      graph.nodes[1]!.action = 'rotate';
+      d.graphs = [graph];
+      d.tracks[0]!.graphId = 'g';
+      d.tracks[0]!.clips = [linearClip('c', 0, 1, { endRotation: [0, 9000, 0] })];
+    });
+    expect(accepted(raw).warnings).toEqual(['tracks[0].clips[0].params.endRotation[1]: expected a number ≤ 3600, got 9000; set to 3600']);
+  });
+});
+
+describe('a saved version-1 file (tests/unit/fixtures/version-1-saved.sway.json)', () => {
+  it('loads as it was saved, with no warnings', () => {
+    const text = readFileSync(new URL('./fixtures/version-1-saved.sway.json', import.meta.url), 'utf8');
+    const { doc, warnings } = accepted(text);
+    expect(warnings).toEqual([]);
+    expect(doc).toEqual(JSON.parse(text));
   });
 });
 

@@ -1,14 +1,27 @@
-// The clip schedule of one track (paper §4.1 timeline sequencer, §4.2.1 Clip Direction).
+// The clip schedule of one track (paper §4.1 timeline sequencer, §4.2.1 Clip Direction) and its
+// hold policies (registry/types.ts HoldPolicy).
 import { describe, expect, it } from 'vitest';
 import { sampleSchedule, type ClipTiming, type ScheduleSample } from '../../src/engine/schedule';
+import { HOLD_END, type HoldPolicy } from '../../src/engine/registry/types';
 import { mulberry32, uniform, integer } from './helpers/random';
 
 const clip = (start: number, duration: number, reverse = false): ClipTiming => ({ start, duration, reverse });
+const REST: HoldPolicy = { after: 'rest' };
 
-function at(clips: readonly ClipTiming[], t: number, cursor = { index: 0 }): ScheduleSample {
-  const out = { clip: -1, local: -1 };
-  expect(sampleSchedule(clips, t, cursor, out)).toBe(true);
-  return out;
+/** The clip and local time at t (the rate is checked on its own). */
+function at(clips: readonly ClipTiming[], t: number, cursor = { index: 0 }, hold = HOLD_END): Omit<ScheduleSample, 'localRate'> {
+  const out = { clip: -1, local: -1, localRate: NaN };
+  expect(sampleSchedule(clips, t, cursor, out, hold)).toBe(true);
+  return { clip: out.clip, local: out.local };
+}
+
+const contributes = (clips: readonly ClipTiming[], t: number, hold = HOLD_END) =>
+  sampleSchedule(clips, t, { index: 0 }, { clip: -1, local: -1, localRate: 0 }, hold);
+
+function rateAt(clips: readonly ClipTiming[], t: number): number {
+  const out = { clip: -1, local: -1, localRate: NaN };
+  sampleSchedule(clips, t, { index: 0 }, out, HOLD_END);
+  return out.localRate;
 }
 
 // [1, 3)  gap  [4, 5)  [5, 7) reversed
@@ -26,11 +39,26 @@ describe('sampleSchedule', () => {
     expect(at(clips, 6.5)).toEqual({ clip: 2, local: 0.25 });
   });
 
-  it('holds the first clip at local 0 before it starts', () => {
-    expect(at(clips, 0)).toEqual({ clip: 0, local: 0 });
-    expect(at(clips, -10)).toEqual({ clip: 0, local: 0 });
-    // A Reverse first clip starts at its end, so it holds local 1.
-    expect(at([clip(1, 2, true)], 0)).toEqual({ clip: 0, local: 1 });
+  it('contributes nothing before the first clip starts, Forward or Reverse', () => {
+    expect(contributes(clips, 0)).toBe(false);
+    expect(contributes(clips, -10)).toBe(false);
+    expect(contributes(clips, 0.999)).toBe(false);
+    expect(contributes([clip(2, 1, true)], 0)).toBe(false);
+    expect(at(clips, 1)).toEqual({ clip: 0, local: 0 });
+  });
+
+  it('gives d local / dt: 1 / duration inside a clip, negative for Reverse, 0 while an end is held', () => {
+    expect(rateAt(clips, 2)).toBeCloseTo(0.5, 12);
+    expect(rateAt(clips, 6)).toBeCloseTo(-0.5, 12);
+    expect(rateAt(clips, 3.5)).toBe(0);
+    expect(rateAt(clips, 100)).toBe(0);
+  });
+
+  it("with the 'rest' policy contributes nothing after a clip ends, until the next starts", () => {
+    expect(contributes(clips, 3.5, REST)).toBe(false);
+    expect(contributes(clips, 100, REST)).toBe(false);
+    expect(at(clips, 2.5, { index: 0 }, REST)).toEqual({ clip: 0, local: 0.75 });
+    expect(at(clips, 4, { index: 0 }, REST)).toEqual({ clip: 1, local: 0 });
   });
 
   it('holds the end of the previous clip between two clips', () => {
@@ -50,9 +78,9 @@ describe('sampleSchedule', () => {
   });
 
   it('returns false and leaves the output alone when the track has no clips', () => {
-    const out = { clip: 7, local: 0.5 };
-    expect(sampleSchedule([], 1, { index: 0 }, out)).toBe(false);
-    expect(out).toEqual({ clip: 7, local: 0.5 });
+    const out = { clip: 7, local: 0.5, localRate: 2 };
+    expect(sampleSchedule([], 1, { index: 0 }, out, HOLD_END)).toBe(false);
+    expect(out).toEqual({ clip: 7, local: 0.5, localRate: 2 });
   });
 
   it('copes with a cursor left past the end of a shorter list', () => {
@@ -60,10 +88,11 @@ describe('sampleSchedule', () => {
   });
 });
 
-/** Oracle: linear scan for the last clip starting at or before t, else the first. */
-function bruteForce(list: readonly ClipTiming[], t: number): ScheduleSample {
-  let i = 0;
+/** Oracle: linear scan for the last clip starting at or before t; null before the first. */
+function bruteForce(list: readonly ClipTiming[], t: number): Omit<ScheduleSample, 'localRate'> | null {
+  let i = -1;
   for (let k = 0; k < list.length; k++) if (list[k]!.start <= t) i = k;
+  if (i < 0) return null;
   const c = list[i]!;
   const local = Math.min(1, Math.max(0, (t - c.start) / c.duration));
   return { clip: i, local: c.reverse ? 1 - local : local };
@@ -94,10 +123,15 @@ describe('the schedule cursor cache (seeded oracle)', () => {
         for (let step = 0; step < 60; step++) {
           // Mostly small steps forward and back (playback, scrubbing), sometimes a jump anywhere.
           t = random() < 0.2 ? uniform(random, -1, end + 1) : t + uniform(random, -0.3, 0.6);
+          const want = bruteForce(list, t);
+          if (!want) {
+            expect(sampleSchedule(list, t, cursor, { clip: -1, local: -1, localRate: 0 }, HOLD_END)).toBe(false);
+            continue;
+          }
           const cached = at(list, t, cursor);
           expect(cached).toEqual(at(list, t, { index: 0 }));
-          expect(cached.clip).toBe(bruteForce(list, t).clip);
-          expect(cached.local).toBeCloseTo(bruteForce(list, t).local, 12);
+          expect(cached.clip).toBe(want.clip);
+          expect(cached.local).toBeCloseTo(want.local, 12);
           expect(cursor.index).toBe(cached.clip);
         }
       }

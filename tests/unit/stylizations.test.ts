@@ -40,12 +40,6 @@ function randomPointIn(random: Random, box: LatticeBox): V3 {
   return [0, 1, 2].map((a) => uniform(random, box.min[a]!, box.max[a]!)) as V3;
 }
 
-/** Rest lattice point `index` (x fastest), from the box alone. */
-function restPoint(box: LatticeBox, index: number): V3 {
-  const steps = [index % 4, Math.floor(index / 4) % 4, Math.floor(index / 16)];
-  return [0, 1, 2].map((a) => box.min[a]! + (steps[a]! / 3) * (box.max[a]! - box.min[a]!)) as V3;
-}
-
 const expectVec = (got: ArrayLike<number>, want: ArrayLike<number>, tolerance: number) => {
   for (let a = 0; a < want.length; a++) expect(Math.abs(got[a]! - want[a]!), `component ${a}: ${got[a]} vs ${want[a]}`).toBeLessThan(tolerance);
 };
@@ -82,9 +76,10 @@ describe('Motion Path (paper §4.2.2, §5.1.3)', () => {
     return best;
   }
 
-  it('starts at the first vertex, ends at the last, and holds them outside the clip', () => {
+  it('leaves the object where it stands before the clip, starts at the first vertex, ends at the last and holds it', () => {
     const doc = pathDoc({});
-    for (const t of [0, 1]) expectVec(poseOf(doc, t, 'duck').position.toArray(), [0, 0, 0], 1e-6);
+    for (const t of [0, 0.99]) expectVec(poseOf(doc, t, 'duck').position.toArray(), [9, 9, 9], 1e-6);
+    expectVec(poseOf(doc, 1, 'duck').position.toArray(), [0, 0, 0], 1e-6);
     for (const t of [3, 10]) expectVec(poseOf(doc, t, 'duck').position.toArray(), [2, 3, -1], 1e-6);
   });
 
@@ -121,7 +116,7 @@ describe('Motion Path (paper §4.2.2, §5.1.3)', () => {
   it('adds Path Offset to the position on the path', () => {
     const plain = pathDoc({});
     const offset = pathDoc({ pathOffset: [0.5, -1, 2] });
-    for (const t of [0, 1.3, 2, 2.9, 5]) {
+    for (const t of [1, 1.3, 2, 2.9, 5]) {
       const a = poseOf(plain, t, 'duck').position.clone();
       const b = poseOf(offset, t, 'duck').position.clone();
       expectVec(b.sub(a).toArray(), [0.5, -1, 2], 1e-6);
@@ -232,52 +227,7 @@ describe('Scale (paper §5.1.3: translate by −Scale Center, scale, translate b
 
 // ─── Bend ─────────────────────────────────────────────────────────────────────────────────────
 
-describe('Bend (paper §5.1.3: each lattice point moves by V_B · D_i · Bend Factor)', () => {
-  const box = boxOf('fish');
-  const mid = (a: number) => (box.min[a]! + box.max[a]!) / 2;
-
-  /** The paper's formula, with progress scaling the Bend Factor from rest to full. */
-  function expectedLattice(center: V3, direction: V3, factor: number, progress: number): number[] {
-    const d = new Vector3(...direction).normalize();
-    const out: number[] = [];
-    for (let i = 0; i < 64; i++) {
-      const v = new Vector3(...restPoint(box, i)).sub(new Vector3(...center));
-      const distance = v.clone().sub(d.clone().multiplyScalar(v.dot(d))).length();
-      out.push(...d.clone().multiplyScalar(distance * factor * progress).toArray());
-    }
-    return out;
-  }
-
-  const cases: { name: string; params: Raw; center: V3; direction: V3 }[] = [
-    { name: 'Bottom Center along +X (Figure 4d)', params: { bendCenter: 'bottomCenter', bendDirection: '+X' }, center: [mid(0), box.min[1]!, mid(2)], direction: [1, 0, 0] },
-    { name: 'Top Center along −Z', params: { bendCenter: 'topCenter', bendDirection: '-Z' }, center: [mid(0), box.max[1]!, mid(2)], direction: [0, 0, -1] },
-    { name: 'Center along +Y', params: { bendCenter: 'center', bendDirection: '+Y' }, center: [mid(0), mid(1), mid(2)], direction: [0, 1, 0] },
-    {
-      name: 'a freeform point along a freeform direction',
-      params: { bendCenter: 'freeform', bendCenterPoint: [0.1, -0.2, 0.05], bendDirection: 'freeform', bendDirectionVector: [0.6, 0, 0.8] },
-      center: [0.1, -0.2, 0.05], direction: [0.6, 0, 0.8],
-    },
-  ];
-
-  for (const { name, params, center, direction } of cases) {
-    it(`from ${name}`, () => {
-      const doc = restore(rawScene({
-        objects: [object('fish', 'fish')],
-        tracks: [track('t', 'bend', 'fish', [linearClip('c', 0, 1, { ...params, bendFactor: -1.5 })])],
-      }));
-      for (const progress of [0, 0.5, 1]) expectVec(poseOf(doc, progress, 'fish').lattice, expectedLattice(center, direction, -1.5, progress), 1e-6);
-    });
-  }
-
-  it('grows with the eased progress (default Slow-in & Slow-out)', () => {
-    const doc = restore(rawScene({
-      objects: [object('fish', 'fish')],
-      tracks: [track('t', 'bend', 'fish', [{ id: 'c', start: 0, duration: 1, params: { bendFactor: 2 } }])],
-    }));
-    const center: V3 = [mid(0), box.min[1]!, mid(2)]; // defaults: Bottom Center, +X
-    expectVec(poseOf(doc, 0.25, 'fish').lattice, expectedLattice(center, [1, 0, 0], 2, smoothstep(0.25)), 1e-6);
-  });
-});
+// Bend: tests/unit/bend.test.ts.
 
 // ─── Composition ──────────────────────────────────────────────────────────────────────────────
 
@@ -332,8 +282,32 @@ describe('combining tracks', () => {
     expectVec(both, scaled.map((x, i) => x + bent[i]!), 1e-6);
     const twice = lattice([track('b', 'bend', 'duck', [bendClip]), track('b2', 'bend', 'duck', [{ ...bendClip, id: 'b2' }])]);
     expectVec(twice, bent.map((x) => 2 * x), 1e-6);
-    const scaledTwice = lattice([track('s', 'scale', 'duck', [scaleClip]), track('s2', 'scale', 'duck', [{ ...scaleClip, id: 's2' }])]);
-    expectVec(scaledTwice, scaled.map((x) => 2 * x), 1e-6);
+  });
+
+  it('two Scale clips of 2× on one object make it 4× as large, not 3× (they multiply)', () => {
+    const box = boxOf('duck');
+    const double = (id: string) => linearClip(id, 0, 1, { startScale: [2, 2, 2], endScale: [2, 2, 2], scaleCenter: 'center' });
+    const doc = restore(rawScene({ objects: [object('duck')], tracks: [track('a', 'scale', 'duck', [double('a1')]), track('b', 'scale', 'duck', [double('b1')])] }));
+    const lattice = poseOf(doc, 0.5, 'duck').lattice;
+    const centre = [0, 1, 2].map((a) => (box.min[a]! + box.max[a]!) / 2) as V3;
+    const corner = deformed(box, lattice, box.max as unknown as V3);
+    expectVec(corner.map((x, a) => x - centre[a]!), [0, 1, 2].map((a) => 4 * (box.max[a]! - centre[a]!)), 1e-5);
+  });
+
+  it('Scale clips about different centres compose in track order: C₂ + s₂ (C₁ + s₁ (p − C₁) − C₂)', () => {
+    const box = boxOf('duck');
+    const first = linearClip('a1', 0, 1, { startScale: [1.5, 0.5, 1], endScale: [1.5, 0.5, 1], scaleCenter: 'bottomCenter' });
+    const second = linearClip('b1', 0, 1, { startScale: [2, 3, 0.5], endScale: [2, 3, 0.5], scaleCenter: 'freeform', scaleCenterPoint: [0.1, 0.2, -0.1] });
+    const doc = restore(rawScene({ objects: [object('duck')], tracks: [track('a', 'scale', 'duck', [first]), track('b', 'scale', 'duck', [second])] }));
+    const lattice = poseOf(doc, 0.5, 'duck').lattice;
+    const c1: V3 = [(box.min[0] + box.max[0]) / 2, box.min[1], (box.min[2] + box.max[2]) / 2];
+    const c2: V3 = [0.1, 0.2, -0.1];
+    const random = mulberry32(31);
+    for (let n = 0; n < 20; n++) {
+      const p = randomPointIn(random, box);
+      const want = p.map((x, a) => c2[a]! + [2, 3, 0.5][a]! * (c1[a]! + [1.5, 0.5, 1][a]! * (x - c1[a]!) - c2[a]!));
+      expectVec(deformed(box, lattice, p), want, 1e-5);
+    }
   });
 });
 

@@ -1,7 +1,7 @@
 // Numeric ranges of the inspector's fields, read from the zod schemas that validate documents so
 // the two never disagree. Timing ranges come from the clip schema (a clip lasts at least a frame).
 import { z } from 'zod';
-import { clipSchema, easingSchema, PARAM_SCHEMAS, type Stylization } from '../../engine/schema';
+import { clipSchema, easingSchema } from '../../engine/schema';
 
 export interface Range {
   min: number;
@@ -19,10 +19,9 @@ export function rangeOf(schema: z.ZodType): Range {
   return { min: inner.minValue ?? -Infinity, max: inner.maxValue ?? Infinity };
 }
 
-/** The range of a clip parameter (each component, for a vector). */
-export function paramRange(stylization: Stylization, key: string): Range {
-  const shape = PARAM_SCHEMAS[stylization].shape as Record<string, z.ZodType>;
-  const field = shape[key];
+/** The range of a clip parameter in its cluster's schema (each component, for a vector). */
+export function paramRange(schema: z.ZodObject, key: string): Range {
+  const field = (schema.shape as Record<string, z.ZodType>)[key];
   return field ? rangeOf(field) : UNBOUNDED;
 }
 

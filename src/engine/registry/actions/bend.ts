@@ -1,0 +1,238 @@
+// paper §4.2.2 and §5.1.3 Bend Deformation, from Bend Center along Bend Direction, by Bend Factor.
+//
+// The paper's literal formula moves each lattice point by V_B · D_i · Bend Factor, D_i being its
+// distance from the line of V_B. That is a shear, linear in the 3-D distance, so a standing duck
+// leans rather than curves and its base folds into a V (tests/unit/bend.test.ts keeps the formula
+// as a named case). Figure 4c/d shows curved bends, so Sway bends the way Blender's Simple Deform
+// *Bend* does: the object's length axis L (the axis across Bend Direction D along which the
+// lattice reaches farthest from the centre) is wrapped onto a circle that leaves the Bend Center
+// pinned and tangent, curving towards D. A point at s along L and a along D turns by θ = κ·s about
+// the axis L × D through the centre, with κ = Bend Factor · (π/2) / reach: at Bend Factor 1 the far
+// end turns by 90°, so its chord leans 45°, as the literal formula's tip does at factor 1.
+// The lattice carries the bend with cubic Bernstein weights, which reproduce only linear fields,
+// so a centre between lattice planes (Center, or a freeform point) would drift with the bend; the
+// writer subtracts the lattice's displacement at the centre (a translation, which the lattice
+// reproduces exactly) so the Bend Center stays pinned.
+import { Vector3 } from 'three';
+import { z } from 'zod';
+import { bernstein, boxSize, LATTICE_POINTS, restCoordinate, type LatticeBox } from '../../ffd';
+import type { LatticeWriter } from '../../lattice-accumulator';
+import { AXES, CENTERS, vec3, type Axis, type Center, type Vec3 } from '../../schema-parts';
+import { axisVector, centerPoint } from '../geometry';
+import { AXIS_OPTIONS, CENTER_OPTIONS, isFreeform } from '../options';
+import { defineAction, HOLD_END } from '../types';
+
+export const bendParams = z.object({
+  bendCenter: z.enum(CENTERS).default('bottomCenter'),
+  bendCenterPoint: vec3.default([0, 0, 0]),
+  bendDirection: z.enum([...AXES, 'freeform']).default('+X'),
+  bendDirectionVector: vec3.default([1, 0, 0]),
+  bendFactor: z.number().min(-10).max(10).default(0.5),
+});
+
+export const BEND_FIELDS = [
+  { key: 'bendCenter', label: 'Bend Center', kind: 'select', options: CENTER_OPTIONS },
+  { key: 'bendCenterPoint', label: 'Center Point', kind: 'vec3', when: isFreeform('bendCenter') },
+  { key: 'bendDirection', label: 'Bend Direction', kind: 'select', options: [...AXIS_OPTIONS, { value: 'freeform', label: 'Freeform' }] },
+  { key: 'bendDirectionVector', label: 'Direction Vector', kind: 'vec3', when: isFreeform('bendDirection') },
+  { key: 'bendFactor', label: 'Bend Factor', kind: 'slider', step: 0.01, unit: '×' },
+] as const;
+
+// Per-frame scratch: the turn of each distinct length coordinate, and the displacement (along L
+// and along D) of each distinct (s, a) pair. A 4×4×4 lattice has at most 64 of either; an axis
+// bend has 4 lengths and 16 pairs, so a frame costs 8 sines and 16 small sums before the write.
+const sines = new Float64Array(LATTICE_POINTS);
+const halfVersines = new Float64Array(LATTICE_POINTS);
+const pairAlongLength = new Float64Array(LATTICE_POINTS);
+const pairAlongDirection = new Float64Array(LATTICE_POINTS);
+
+/** A prepared bend of one object's lattice: adds its displacement at `amount` (0 = rest, 1 = full). */
+export class BendWriter implements LatticeWriter {
+  amount = 0.5;
+  /** Distinct length coordinates s. */
+  private readonly lengths: Float64Array;
+  /** Distinct (s, a) pairs: the index of s in `lengths`, a, and the pair's share of the centre's weight. */
+  private readonly pairLength: Uint8Array;
+  private readonly pairAcross: Float64Array;
+  private readonly pairPinWeight: Float64Array;
+  /** Each control point's pair. */
+  private readonly pointPair: Uint8Array;
+
+  constructor(
+    readonly length: Vector3,
+    readonly direction: Vector3,
+    /** Curvature at amount 1, per model unit. */
+    readonly curvature: number,
+    points: { s: number; a: number }[],
+    /** The lattice weights of the Bend Center: its displacement is subtracted to pin it. */
+    pinWeights: Float64Array,
+  ) {
+    const same = (x: number, y: number) => Math.abs(x - y) < 1e-12;
+    const lengths: number[] = [];
+    const pairs: { u: number; a: number; weight: number }[] = [];
+    this.pointPair = new Uint8Array(LATTICE_POINTS);
+    points.forEach(({ s, a }, p) => {
+      let u = lengths.findIndex((d) => same(d, s));
+      if (u < 0) u = lengths.push(s) - 1;
+      let k = pairs.findIndex((pair) => pair.u === u && same(pair.a, a));
+      if (k < 0) k = pairs.push({ u, a, weight: 0 }) - 1;
+      pairs[k]!.weight += pinWeights[p]!;
+      this.pointPair[p] = k;
+    });
+    this.lengths = Float64Array.from(lengths);
+    this.pairLength = Uint8Array.from(pairs, (pair) => pair.u);
+    this.pairAcross = Float64Array.from(pairs, (pair) => pair.a);
+    this.pairPinWeight = Float64Array.from(pairs, (pair) => pair.weight);
+  }
+
+  /** Fills the pair scratch with this frame's pinned displacements; false when there is no bend. */
+  private turn(): boolean {
+    const k = this.curvature * this.amount;
+    if (Math.abs(k) < 1e-12) return false;
+    const radius = 1 / k;
+    for (let u = 0; u < this.lengths.length; u++) {
+      const theta = k * this.lengths[u]!;
+      sines[u] = Math.sin(theta);
+      const half = Math.sin(theta / 2);
+      halfVersines[u] = 2 * half * half; // 1 − cos θ, without cancellation at small angles
+    }
+    let pinS = 0, pinA = 0;
+    const pairs = this.pairAcross.length;
+    for (let q = 0; q < pairs; q++) {
+      const u = this.pairLength[q]!;
+      const arm = radius - this.pairAcross[q]!;
+      // On the circle of radius 1/κ about the bend axis: s' = (r − a) sin θ, a' = r − (r − a) cos θ.
+      const ds = (pairAlongLength[q] = arm * sines[u]! - this.lengths[u]!);
+      const da = (pairAlongDirection[q] = arm * halfVersines[u]!);
+      pinS += this.pairPinWeight[q]! * ds;
+      pinA += this.pairPinWeight[q]! * da;
+    }
+    for (let q = 0; q < pairs; q++) {
+      pairAlongLength[q] = pairAlongLength[q]! - pinS;
+      pairAlongDirection[q] = pairAlongDirection[q]! - pinA;
+    }
+    return true;
+  }
+
+  addTo(lattice: Float32Array): void {
+    if (!this.turn()) return;
+    const lx = this.length.x, ly = this.length.y, lz = this.length.z;
+    const dx = this.direction.x, dy = this.direction.y, dz = this.direction.z;
+    for (let p = 0, w = 0; p < LATTICE_POINTS; p++, w += 3) {
+      const q = this.pointPair[p]!;
+      const ds = pairAlongLength[q]!, da = pairAlongDirection[q]!;
+      lattice[w] = lattice[w]! + ds * lx + da * dx;
+      lattice[w + 1] = lattice[w + 1]! + ds * ly + da * dy;
+      lattice[w + 2] = lattice[w + 2]! + ds * lz + da * dz;
+    }
+  }
+
+  /**
+   * The fused pass for the common case, one bend along the object's axes: writes the separable
+   * offsets (12 coefficients, [4 · axis + index]) with the bend added, each point once.
+   */
+  writeOver(lattice: Float32Array, separable: Float64Array): boolean {
+    const l = this.lengthAxis, d = this.directionAxis;
+    if (l < 0 || d < 0) return false;
+    const bent = this.turn();
+    const ls = this.length.getComponent(l), ds = this.direction.getComponent(d);
+    for (let k = 0, p = 0, w = 0; k < 4; k++) {
+      const z = separable[8 + k]!;
+      for (let j = 0; j < 4; j++) {
+        const y = separable[4 + j]!;
+        for (let i = 0; i < 4; i++, p++, w += 3) {
+          lattice[w] = separable[i]!;
+          lattice[w + 1] = y;
+          lattice[w + 2] = z;
+          if (!bent) continue;
+          const q = this.pointPair[p]!;
+          lattice[w + l] = lattice[w + l]! + ls * pairAlongLength[q]!;
+          lattice[w + d] = lattice[w + d]! + ds * pairAlongDirection[q]!;
+        }
+      }
+    }
+    return true;
+  }
+
+  /** The lattice axis (0, 1, 2) that L and D lie along, or -1 when they lie across the axes. */
+  private get lengthAxis(): number {
+    return axisOf(this.length);
+  }
+  private get directionAxis(): number {
+    return axisOf(this.direction);
+  }
+}
+
+function axisOf(v: Vector3): number {
+  const ax = Math.abs(v.x), ay = Math.abs(v.y), az = Math.abs(v.z);
+  return ax === 1 && ay === 0 && az === 0 ? 0 : ay === 1 && ax === 0 && az === 0 ? 1 : az === 1 && ax === 0 && ay === 0 ? 2 : -1;
+}
+
+export interface BendGeometry {
+  center: Center;
+  centerPoint: Vec3;
+  direction: Axis | 'freeform';
+  directionVector: Vec3;
+  factor: number;
+}
+
+/** Builds the bend of `box` (null when it cannot bend: no direction, or a flat lattice). */
+export function prepareBendWriter(box: LatticeBox, g: BendGeometry): BendWriter | null {
+  const c = centerPoint(box, g.center, g.centerPoint, new Vector3());
+  const d = g.direction === 'freeform' ? new Vector3(...g.directionVector) : axisVector(g.direction, new Vector3());
+  if (d.lengthSq() === 0) return null;
+  d.normalize();
+  const rest = Array.from({ length: LATTICE_POINTS }, (_, p) => new Vector3(restCoordinate(box, p, 0), restCoordinate(box, p, 1), restCoordinate(box, p, 2)).sub(c));
+  // The length axis: of the box axes made perpendicular to D, the one reaching farthest from the
+  // centre (Y first on ties: the paper's centres are the top and the bottom).
+  let length: Vector3 | null = null;
+  let reach = 0;
+  for (const axis of [new Vector3(0, 1, 0), new Vector3(1, 0, 0), new Vector3(0, 0, 1)]) {
+    const across = axis.clone().addScaledVector(d, -axis.dot(d));
+    if (across.lengthSq() < 1e-6) continue;
+    across.normalize();
+    const farthest = Math.max(...rest.map((v) => Math.abs(v.dot(across))));
+    if (farthest > reach + 1e-9) [length, reach] = [across, farthest];
+  }
+  if (!length || reach < 1e-9) return null;
+  const points = rest.map((v) => ({ s: v.dot(length), a: v.dot(d) }));
+  return new BendWriter(length, d, (g.factor * Math.PI) / 2 / reach, points, latticeWeights(box, c));
+}
+
+/** The 64 lattice weights of a point (clamped into the box), so Σ wₚ dₚ is its displacement. */
+function latticeWeights(box: LatticeBox, point: Vector3): Float64Array {
+  const per = [0, 1, 2].map((a) => {
+    const b = new Float64Array(4);
+    const s = (point.getComponent(a) - box.min[a]!) / boxSize(box, a);
+    bernstein(Math.min(1, Math.max(0, s)), b, new Float64Array(4));
+    return b;
+  });
+  const weights = new Float64Array(LATTICE_POINTS);
+  for (let p = 0; p < LATTICE_POINTS; p++) weights[p] = per[0]![p % 4]! * per[1]![Math.floor(p / 4) % 4]! * per[2]![Math.floor(p / 16)]!;
+  return weights;
+}
+
+export const bendAction = defineAction({
+  type: 'bend',
+  label: 'Bend Deformation',
+  phase: 'lattice',
+  hold: HOLD_END,
+  params: bendParams,
+  fields: BEND_FIELDS,
+  help: 'Bend Factor 1 turns the far end of the object by 90°; negative factors bend the other way.',
+  prepare(p, target) {
+    return prepareBendWriter(target.box, {
+      center: p.bendCenter,
+      centerPoint: p.bendCenterPoint,
+      direction: p.bendDirection,
+      directionVector: p.bendDirectionVector,
+      factor: p.bendFactor,
+    });
+  },
+  apply(writer, sample, frame) {
+    if (!writer) return;
+    // paper §5.1.3: the bend grows with progress, from rest to the full Bend Factor.
+    writer.amount = sample.progress;
+    frame.lattice.addWriter(writer);
+  },
+});

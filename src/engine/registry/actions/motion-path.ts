@@ -1,0 +1,69 @@
+// paper §4.2.2 and §5.1.3 Motion Path: moves the object along a 3D spline by mapping progress to a
+// point on it, plus Path Offset; Is Rotate To Path turns the Align Axis onto the path's tangent.
+// It also records the motion context (position, velocity, tangent, progress) for later phases.
+import { Quaternion, Vector3 } from 'three';
+import { z } from 'zod';
+import { samplePath, type BakedPath } from '../../path';
+import { AXES, id, vec3 } from '../../schema-parts';
+import { axisVector } from '../geometry';
+import { AXIS_OPTIONS } from '../options';
+import { defineAction, HOLD_END } from '../types';
+
+const params = z.object({
+  pathId: id,
+  pathOffset: vec3.default([0, 0, 0]),
+  rotateToPath: z.boolean().default(false),
+  alignAxis: z.enum(AXES).default('+X'),
+});
+
+interface PreparedMotionPath {
+  path: BakedPath | null;
+  offset: Vector3;
+  rotateToPath: boolean;
+  alignAxis: Vector3;
+}
+
+const IDENTITY = new Quaternion();
+
+export const motionPathAction = defineAction({
+  type: 'motionPath',
+  label: 'Motion Path',
+  phase: 'position',
+  hold: HOLD_END,
+  usesProgressRate: true,
+  params,
+  fields: [
+    { key: 'pathId', label: 'Path', kind: 'path' },
+    { key: 'pathOffset', label: 'Path Offset', kind: 'vec3' },
+    { key: 'rotateToPath', label: 'Is Rotate To Path', kind: 'checkbox' },
+    { key: 'alignAxis', label: 'Align Axis', kind: 'select', options: AXIS_OPTIONS, when: (p) => p.rotateToPath === true },
+  ],
+  prepare(p, target): PreparedMotionPath {
+    return {
+      path: target.path(p.pathId),
+      offset: new Vector3(...p.pathOffset),
+      rotateToPath: p.rotateToPath,
+      alignAxis: axisVector(p.alignAxis, new Vector3()),
+    };
+  },
+  apply(prepared, sample, frame) {
+    const progress = sample.progress;
+    const { path } = prepared;
+    const motion = frame.motion;
+    // Among several motion path tracks of one object, the one whose current clip started last wins.
+    if (!path || sample.start < motion.clipStart) return;
+    motion.clipStart = sample.start;
+    motion.path = path;
+    motion.progress = progress;
+    samplePath(path, progress, motion.position, motion.tangent);
+    // d position / dt = path length · d progress / dt, along the tangent (the baked path is
+    // parametrised by arc length).
+    motion.velocity.copy(motion.tangent).multiplyScalar(path.length * sample.progressRate);
+    motion.position.add(prepared.offset);
+    const pose = frame.pose;
+    pose.position.copy(motion.position);
+    pose.trail.direction.copy(motion.tangent).negate();
+    if (prepared.rotateToPath) frame.align.setFromUnitVectors(prepared.alignAxis, motion.tangent);
+    else frame.align.copy(IDENTITY);
+  },
+});

@@ -1,0 +1,59 @@
+// paper §5.1.3 Rotate: linear interpolation from Start Rotation to End Rotation by progress,
+// applied in the object's own frame on top of its base rotation (and any path alignment).
+import { Euler, Quaternion } from 'three';
+import { z } from 'zod';
+import { rangedVec3, type Vec3 } from '../../schema-parts';
+import { defineAction, HOLD_END } from '../types';
+
+const DEG = Math.PI / 180;
+const euler = new Euler();
+const turn = new Quaternion();
+
+const params = z.object({
+  startRotation: rangedVec3(-3600, 3600).default([0, 0, 0]),
+  endRotation: rangedVec3(-3600, 3600).default([0, 360, 0]),
+});
+
+interface PreparedRotate {
+  start: Vec3;
+  end: Vec3;
+  /** The one axis turned about (a turntable, a roll), or -1 when several are. */
+  singleAxis: -1 | 0 | 1 | 2;
+}
+
+/** Composes the rotation at `progress` onto `spin`. Allocation-free. */
+export function composeRotation(r: PreparedRotate, progress: number, spin: Quaternion): void {
+  const s = r.start, e = r.end;
+  if (r.singleAxis !== -1) {
+    // One half-angle sine and cosine instead of an Euler conversion's six.
+    const a = r.singleAxis;
+    const half = (s[a] + (e[a] - s[a]) * progress) * DEG * 0.5;
+    const sin = Math.sin(half);
+    spin.multiply(turn.set(a === 0 ? sin : 0, a === 1 ? sin : 0, a === 2 ? sin : 0, Math.cos(half)));
+    return;
+  }
+  euler.set((s[0] + (e[0] - s[0]) * progress) * DEG, (s[1] + (e[1] - s[1]) * progress) * DEG, (s[2] + (e[2] - s[2]) * progress) * DEG, 'XYZ');
+  spin.multiply(turn.setFromEuler(euler));
+}
+
+export function prepareRotate(p: { startRotation: Vec3; endRotation: Vec3 }): PreparedRotate {
+  const still = (a: 0 | 1 | 2) => p.startRotation[a] === 0 && p.endRotation[a] === 0;
+  const singleAxis = still(1) && still(2) ? 0 : still(0) && still(2) ? 1 : still(0) && still(1) ? 2 : -1;
+  return { start: p.startRotation, end: p.endRotation, singleAxis };
+}
+
+export const rotateAction = defineAction({
+  type: 'rotate',
+  label: 'Rotate',
+  phase: 'orientation',
+  hold: HOLD_END,
+  params,
+  fields: [
+    { key: 'startRotation', label: 'Start Rotation', kind: 'vec3', unit: '°' },
+    { key: 'endRotation', label: 'End Rotation', kind: 'vec3', unit: '°' },
+  ],
+  prepare: prepareRotate,
+  apply(prepared, sample, frame) {
+    composeRotation(prepared, sample.progress, frame.spin);
+  },
+});

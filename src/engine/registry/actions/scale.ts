@@ -1,0 +1,51 @@
+// paper §5.1.3 Scale: each lattice point is translated by −Scale Center, scaled, and translated
+// back. The scale interpolates from Start to End Scale by progress. Scale clips on one object
+// compose by multiplying (two 2× make 4×), each about its own centre: the lattice keeps a
+// per-axis affine map (see LatticeAccumulator), so any number of them costs 3 × 4 numbers.
+import { Vector3 } from 'three';
+import { z } from 'zod';
+import { CENTERS, rangedVec3, vec3, type Vec3 } from '../../schema-parts';
+import { centerPoint } from '../geometry';
+import { CENTER_OPTIONS, isFreeform } from '../options';
+import { defineAction, HOLD_END } from '../types';
+
+const params = z.object({
+  startScale: rangedVec3(0.01, 100).default([1, 1, 1]),
+  endScale: rangedVec3(0.01, 100).default([1.5, 1.5, 1.5]),
+  scaleCenter: z.enum(CENTERS).default('center'),
+  /** Object-space point used when scaleCenter is freeform. */
+  scaleCenterPoint: vec3.default([0, 0, 0]),
+});
+
+interface PreparedScale {
+  center: Float64Array;
+  start: Vec3;
+  end: Vec3;
+}
+
+const factors = new Float64Array(3);
+
+export const scaleAction = defineAction({
+  type: 'scale',
+  label: 'Scale',
+  phase: 'lattice',
+  hold: HOLD_END,
+  params,
+  fields: [
+    { key: 'startScale', label: 'Start Scale', kind: 'vec3', unit: '×' },
+    { key: 'endScale', label: 'End Scale', kind: 'vec3', unit: '×' },
+    { key: 'scaleCenter', label: 'Scale Center', kind: 'select', options: CENTER_OPTIONS },
+    { key: 'scaleCenterPoint', label: 'Center Point', kind: 'vec3', when: isFreeform('scaleCenter') },
+  ],
+  help: 'Scale clips on one object multiply: two clips of 2× make it 4× as large.',
+  prepare(p, target): PreparedScale {
+    const c = centerPoint(target.box, p.scaleCenter, p.scaleCenterPoint, new Vector3());
+    return { center: Float64Array.of(c.x, c.y, c.z), start: p.startScale, end: p.endScale };
+  },
+  apply(prepared, sample, frame) {
+    const { start: s, end: e } = prepared;
+    const progress = sample.progress;
+    for (let a = 0; a < 3; a++) factors[a] = s[a]! + (e[a]! - s[a]!) * progress;
+    frame.lattice.scaleAbout(prepared.center, factors);
+  },
+});

@@ -1,0 +1,89 @@
+// The registry: every Action node and every Effect (preset) Sway knows. To add a stylization,
+// write its module (see docs/adding-a-stylization.md) and add one line to EFFECTS (and, for a new
+// Action node, one to ACTIONS). The document's enums, restore's validation, the library, the
+// inspector's fields and the evaluation phases are all read from here.
+import { z } from 'zod';
+import { bendAction } from './actions/bend';
+import { motionPathAction } from './actions/motion-path';
+import { rotateAction } from './actions/rotate';
+import { scaleAction } from './actions/scale';
+import { bendEffect } from './effects/bend';
+import { motionPathEffect } from './effects/motion-path';
+import { rotateEffect } from './effects/rotate';
+import { scaleEffect } from './effects/scale';
+import type { ActionModule, EffectModule, FieldSpec } from './types';
+
+/** paper §5.1.3: the Action nodes. */
+export const ACTIONS = {
+  motionPath: motionPathAction,
+  rotate: rotateAction,
+  scale: scaleAction,
+  bend: bendAction,
+} as const;
+
+/** paper §4.2: the preset library, in the order the library shows it. */
+export const EFFECTS = {
+  motionPath: motionPathEffect,
+  scale: scaleEffect,
+  rotate: rotateEffect,
+  bend: bendEffect,
+} as const;
+
+export type ActionType = keyof typeof ACTIONS;
+export type Stylization = keyof typeof EFFECTS;
+export const ACTION_TYPES = Object.keys(ACTIONS) as [ActionType, ...ActionType[]];
+export const STYLIZATIONS = Object.keys(EFFECTS) as [Stylization, ...Stylization[]];
+
+/** The parameters of an Action's clips, as its schema gives them. */
+export type ActionParams<A extends ActionType> = z.infer<(typeof ACTIONS)[A]['params']>;
+
+// Checked when the module loads, like the migration list: a mistyped registration fails at once.
+for (const [key, module] of Object.entries(ACTIONS)) {
+  if (module.type !== key) throw new Error(`registry: action "${key}" is registered under another name than its type "${module.type}"`);
+}
+for (const [key, module] of Object.entries(EFFECTS)) {
+  if (module.type !== key) throw new Error(`registry: effect "${key}" is registered under another name than its type "${module.type}"`);
+  if (!(module.action in ACTIONS)) throw new Error(`registry: effect "${key}" drives an unregistered action "${module.action}"`);
+}
+
+export const isActionType = (value: unknown): value is ActionType => typeof value === 'string' && Object.hasOwn(ACTIONS, value);
+export const isStylization = (value: unknown): value is Stylization => typeof value === 'string' && Object.hasOwn(EFFECTS, value);
+
+export function actionModule(type: ActionType): ActionModule {
+  return ACTIONS[type] as unknown as ActionModule;
+}
+
+export function effectModule(type: Stylization): EffectModule {
+  return EFFECTS[type] as unknown as EffectModule;
+}
+
+const paramSchemas = new Map<string, z.ZodObject>();
+
+/**
+ * The schema a clip's parameters are validated against: the parameters of the Action its cluster
+ * actually runs, and its Effect's own. Keyed by the Action, so a graph that swaps Bend for Rotate
+ * keeps its clips, now with Rotate's parameters.
+ */
+export function clipParamsSchema(effect: Stylization, action: ActionType): z.ZodObject {
+  const key = `${effect}/${action}`;
+  let schema = paramSchemas.get(key);
+  if (!schema) {
+    schema = z.object({ ...actionModule(action).params.shape, ...effectModule(effect).params.shape });
+    paramSchemas.set(key, schema);
+  }
+  return schema;
+}
+
+/** The inspector's fields for a clip of `effect` running `action`: the Action's, then the Effect's. */
+export function clipFields(effect: Stylization, action: ActionType): readonly FieldSpec[] {
+  return [...actionModule(action).fields, ...effectModule(effect).fields];
+}
+
+/** Default parameters of a new clip: every parameter that has a default (a path is chosen when it is added). */
+export function defaultClipParams(effect: Stylization, action: ActionType = effectModule(effect).action as ActionType): Record<string, unknown> {
+  const defaults: Record<string, unknown> = {};
+  for (const [key, field] of Object.entries(clipParamsSchema(effect, action).shape)) {
+    if (field instanceof z.ZodDefault) defaults[key] = field.parse(undefined);
+  }
+  return defaults;
+}
