@@ -6,6 +6,7 @@ import { trackCluster } from './cluster';
 import { easedCurvePoints, packCurve, type PackedCurve } from './curve';
 import { LATTICE_FLOATS, type LatticeBox } from './ffd';
 import modelCatalog from './model-catalog.json';
+import { objectBox } from './model-box';
 import { bakePath, type BakedPath } from './path';
 import { prepareBend, prepareScale } from './actions';
 import { LatticeAccumulator, type DirectionalRamp, type SeparableRamp } from './lattice-accumulator';
@@ -90,7 +91,7 @@ export function compileScene(doc: SceneDoc): CompiledScene {
   };
 
   const objects = doc.objects.map((o) => ({
-    box: modelBox(o.model),
+    box: objectBox(o),
     basePosition: new Vector3(...o.position),
     baseQuaternion: new Quaternion().setFromEuler(new Euler(o.rotation[0] * DEG, o.rotation[1] * DEG, o.rotation[2] * DEG, 'XYZ')),
     baseScale: new Vector3(...o.scale),

@@ -115,15 +115,39 @@ export const trackSchema = z.object({
 });
 export type Track = Omit<z.infer<typeof trackSchema>, 'clips'> & { clips: Clip[] };
 
+/** The `model` of an object whose model the user brought; its `custom` field says which. */
+export const CUSTOM_MODEL = 'custom';
+
+/** A .glb/.gltf the user added, kept in the browser (IndexedDB) under the SHA-256 of its bytes. */
+export const customModelSchema = z.object({
+  hash: z.string().regex(/^[0-9a-f]{64}$/, 'expected a SHA-256 in hex'),
+  file: name,
+  /** Model-space box of the normalised model: its lattice's box, and the placeholder's when it is missing. */
+  min: vec3,
+  max: vec3,
+});
+export type CustomModel = z.infer<typeof customModelSchema>;
+
 export const objectSchema = z.object({
   id,
   name,
-  model: z.enum(MODEL_NAMES),
+  model: z.enum([...MODEL_NAMES, CUSTOM_MODEL]),
+  custom: customModelSchema.optional(),
   position: vec3.default([0, 0, 0]),
   /** Euler angles in degrees, XYZ order. */
   rotation: vec3.default([0, 0, 0]),
   scale: z.tuple([z.number().positive().max(1000), z.number().positive().max(1000), z.number().positive().max(1000)]).default([1, 1, 1]),
   color: color.default('#ffffff'),
+}).superRefine((object, context) => {
+  if (object.model === CUSTOM_MODEL && !object.custom) {
+    context.addIssue({ code: 'custom', path: ['custom'], message: 'a custom model needs its hash, file name and box', input: undefined });
+  } else if (object.custom) {
+    for (let axis = 0; axis < 3; axis++) {
+      if (!(object.custom.max[axis]! > object.custom.min[axis]!)) {
+        context.addIssue({ code: 'custom', path: ['custom', 'max', axis], message: 'expected the box to be larger than its min', input: object.custom.max[axis] });
+      }
+    }
+  }
 });
 export type SceneObject = z.infer<typeof objectSchema>;
 

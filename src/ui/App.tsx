@@ -3,12 +3,16 @@ import { useScene } from '../store/scene-store';
 import { LoadReport } from './panels/LoadReport';
 import { Outliner } from './panels/Outliner';
 import { openSceneFile, TopBar } from './panels/TopBar';
+import { TabConflict } from './panels/TabConflict';
+import { ToastView } from './panels/ToastView';
+import { useSessionKeys } from './session/useSessionKeys';
 import { Inspector } from './inspector/Inspector';
 import { LibraryPanel } from './library/LibraryPanel';
 import { Timeline } from './timeline/Timeline';
 import { Viewport } from './viewport/Viewport';
 
 export function App() {
+  useSessionKeys();
   useEffect(() => {
     const onKey = (event: KeyboardEvent) => {
       if (!(event.ctrlKey || event.metaKey) || (event.target as HTMLElement | null)?.closest('input[type="text"], textarea')) return;
@@ -49,6 +53,8 @@ export function App() {
       </main>
       <Timeline />
       <LoadReport />
+      <ToastView />
+      <TabConflict />
     </div>
   );
 }

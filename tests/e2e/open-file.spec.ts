@@ -50,7 +50,7 @@ test('a huge file is refused before it is read; unknown models and wrong types a
   bad.objects[1].model = 'teapot';
   bad.objects[2].position = [0, 'high', 0];
   await openFile(page, 'bad-objects.json', JSON.stringify(bad));
-  await expect(page.getByRole('alert')).toContainText('objects[1].model: expected "ball" or "duck" or "fish" or "floor", got "teapot"');
+  await expect(page.getByRole('alert')).toContainText('objects[1].model: expected "ball" or "duck" or "fish" or "floor" or "custom", got "teapot"');
   await expect(page.getByRole('alert')).toContainText('objects[2].position[1]: expected a number, got "high"');
   await expect(page.getByText('Bouncing ball')).toBeVisible();
 });

@@ -94,7 +94,7 @@ describe('invalid fields', () => {
     expect(errorsOf(rawScene({ objects: [object('a', 'duck', { name: 5 })] }))).toEqual(['objects[0].name: expected text, got 5']);
     expect(errorsOf(rawScene({ objects: {} }))).toEqual(['objects: expected a list, got an object']);
     expect(errorsOf(withBend((d) => { d.tracks[0]!.muted = 'yes'; }))).toEqual(['tracks[0].muted: expected true or false, got "yes"']);
-    expect(errorsOf(rawScene({ objects: [object('a', 'teapot')] }))).toEqual([expect.stringMatching(/^objects\[0\]\.model: expected "ball" or "duck" or "fish" or "floor", got "teapot"$/)]);
+    expect(errorsOf(rawScene({ objects: [object('a', 'teapot')] }))).toEqual([expect.stringMatching(/^objects\[0\]\.model: expected "ball" or "duck" or "fish" or "floor" or "custom", got "teapot"$/)]);
     expect(errorsOf(rawScene({ objects: [object('a', 'duck', { color: 'red' })] }))).toEqual([expect.stringMatching(/^objects\[0\]\.color: .*"#ff8800".*got "red"$/)]);
   });
 

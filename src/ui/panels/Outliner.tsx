@@ -19,7 +19,7 @@ export function Outliner() {
             >
               <span className="swatch" style={{ background: object.color }} />
               {object.name}
-              <span className="model">{object.model}</span>
+              <span className="model">{object.custom?.file ?? object.model}</span>
             </button>
           </li>
         ))}

@@ -2,8 +2,15 @@ import { useRef } from 'react';
 import { downloadScene } from '../../io/files';
 import { MAX_DOCUMENT_BYTES } from '../../io/restore';
 import { useScene } from '../../store/scene-store';
+import { copyLink, startNewSceneRecord } from '../session/session';
+import { addModelFile, isModelFile } from './add-model';
+import { SceneMenu } from './SceneMenu';
 
 export async function openSceneFile(file: File): Promise<void> {
+  if (isModelFile(file)) {
+    await addModelFile(file);
+    return;
+  }
   const refuse = (error: string) => useScene.setState({ loadReport: { source: file.name, errors: [error], warnings: [] } });
   // Refuse a huge file before reading it into memory.
   if (file.size > MAX_DOCUMENT_BYTES) {
@@ -15,7 +22,8 @@ export async function openSceneFile(file: File): Promise<void> {
   } catch (error) {
     return refuse(`(file): could not be read (${String(error)})`);
   }
-  useScene.getState().load(text, file.name);
+  // An opened file starts a scene of its own in the autosave; the one it replaces stays in Recent.
+  if (useScene.getState().load(text, file.name)) startNewSceneRecord();
 }
 
 export function TopBar() {
@@ -30,12 +38,14 @@ export function TopBar() {
       <span className="spacer" />
       <button type="button" onClick={() => useScene.getState().undo()} disabled={!canUndo} title="Undo (Ctrl+Z)">Undo</button>
       <button type="button" onClick={() => useScene.getState().redo()} disabled={!canRedo} title="Redo (Ctrl+Shift+Z)">Redo</button>
+      <button type="button" onClick={() => void copyLink()} title="Copy a link that holds the whole scene (Ctrl+Shift+C)">Copy link</button>
+      <SceneMenu />
       <button type="button" onClick={() => input.current?.click()}>Open…</button>
       <button type="button" onClick={() => downloadScene(useScene.getState().doc)}>Save</button>
       <input
         ref={input}
         type="file"
-        accept=".json,application/json"
+        accept=".json,application/json,.glb,.gltf"
         aria-label="Open scene file"
         hidden
         onChange={(event) => {

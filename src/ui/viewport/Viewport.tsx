@@ -3,6 +3,7 @@ import { Suspense, useState } from 'react';
 import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';
 import { MeshRegistry } from './mesh-registry';
+import { CustomModelMesh } from './CustomModelMesh';
 import { ObjectMesh } from './ObjectMesh';
 import { OrbitCamera } from './OrbitCamera';
 import { PoseDriver } from './PoseDriver';
@@ -35,9 +36,13 @@ export function Viewport() {
           shadow-camera-bottom={-8}
         />
         <Suspense fallback={null}>
-          {objects.map((object) => (
-            <ObjectMesh key={object.id} object={object} selected={object.id === selectedId} registry={registry} />
-          ))}
+          {objects.map((object) =>
+            object.model === 'custom' && object.custom ? (
+              <CustomModelMesh key={object.id} object={object} selected={object.id === selectedId} registry={registry} />
+            ) : (
+              <ObjectMesh key={object.id} object={object} selected={object.id === selectedId} registry={registry} />
+            ),
+          )}
         </Suspense>
         <PoseDriver registry={registry} />
         <OrbitCamera />

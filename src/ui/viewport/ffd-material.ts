@@ -19,7 +19,7 @@ export function createFfdUniforms(box: LatticeBox): FfdUniforms {
   };
 }
 
-function patch(material: Material, uniforms: FfdUniforms, withNormals: boolean): void {
+export function patch(material: Material, uniforms: FfdUniforms, withNormals: boolean): void {
   material.onBeforeCompile = (shader: WebGLProgramParametersWithUniforms) => {
     Object.assign(shader.uniforms, uniforms);
     let vertex = shader.vertexShader.replace('#include <common>', `#include <common>\n${FFD_UNIFORMS_GLSL}\n${FFD_FUNCTIONS_GLSL}`);

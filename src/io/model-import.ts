@@ -1,0 +1,114 @@
+// Reads a .glb/.gltf the user brought into one model-space mesh the FFD lattice can deform: every
+// mesh of the file baked into its scene position and merged (one draw call per material), then
+// centred and scaled so its largest side is MODEL_SIZE. The same bytes always give the same box,
+// which the document keeps, so the lattice and a missing model's placeholder agree with it.
+import { Box3, BufferAttribute, BufferGeometry, Mesh, MeshStandardMaterial, Vector3, type Material } from 'three';
+import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
+import type { CustomModel, Vec3 } from '../engine/schema';
+
+/** Largest side of a normalised model, in scene units (the bundled duck is about 1). */
+export const MODEL_SIZE = 1.2;
+export const MAX_MODEL_BYTES = 32 * 1024 * 1024;
+export const MAX_MODEL_VERTICES = 500_000;
+export const MAX_MODEL_MESHES = 256;
+
+export interface ImportedModel {
+  geometry: BufferGeometry;
+  /** One per geometry group, in group order (plain standard materials, not yet FFD-patched). */
+  materials: MeshStandardMaterial[];
+  box: { min: Vec3; max: Vec3 };
+}
+
+export class ModelError extends Error {}
+
+export async function parseModel(bytes: ArrayBuffer, file: string): Promise<ImportedModel> {
+  if (bytes.byteLength > MAX_MODEL_BYTES) {
+    throw new ModelError(`(model): is ${(bytes.byteLength / 1048576).toFixed(1)} MB, more than the ${MAX_MODEL_BYTES / 1048576} MB a model may be`);
+  }
+  const head = new Uint8Array(bytes, 0, Math.min(4, bytes.byteLength));
+  const isGlb = head.length === 4 && String.fromCharCode(...head) === 'glTF';
+  if (!isGlb && !/^\s*\{/.test(new TextDecoder().decode(new Uint8Array(bytes, 0, Math.min(64, bytes.byteLength))))) {
+    throw new ModelError(`(model): “${file}” is neither a binary glTF (.glb) nor a glTF JSON (.gltf) file`);
+  }
+  let gltf: Awaited<ReturnType<GLTFLoader['parseAsync']>>;
+  try {
+    // No base path: a .gltf whose buffers or textures are files beside it cannot be resolved.
+    gltf = await new GLTFLoader().parseAsync(bytes, 'sway-model-missing-resource/');
+  } catch (error) {
+    const message = String((error as Error)?.message ?? error);
+    if (/sway-model-missing-resource|fetch|Failed to load/i.test(message)) {
+      throw new ModelError(`(model): “${file}” refers to files beside it (buffers or textures); export it as .glb, or as .gltf with embedded data`);
+    }
+    throw new ModelError(`(model): “${file}” could not be read as glTF (${message})`);
+  }
+  const scene = gltf.scene;
+  scene.updateMatrixWorld(true);
+  const parts: BufferGeometry[] = [];
+  const materials: MeshStandardMaterial[] = [];
+  let vertices = 0;
+  scene.traverse((node) => {
+    const mesh = node as Mesh;
+    if (!mesh.isMesh || !mesh.geometry?.attributes.position) return;
+    if (parts.length >= MAX_MODEL_MESHES) throw new ModelError(`(model): has more than ${MAX_MODEL_MESHES} meshes`);
+    vertices += mesh.geometry.attributes.position.count;
+    if (vertices > MAX_MODEL_VERTICES) throw new ModelError(`(model): has more than ${MAX_MODEL_VERTICES.toLocaleString('en-US')} vertices`);
+    parts.push(modelSpacePart(mesh));
+    materials.push(standardOf(Array.isArray(mesh.material) ? mesh.material[0] : mesh.material));
+  });
+  if (parts.length === 0) throw new ModelError(`(model): “${file}” holds no mesh`);
+
+  const merged = mergeGeometries(parts.some((p) => p.index) ? parts.map(indexed) : parts, true);
+  if (!merged) throw new ModelError(`(model): the meshes of “${file}” could not be merged`);
+  merged.computeBoundingBox();
+  const bounds = merged.boundingBox!;
+  const size = bounds.getSize(new Vector3());
+  const largest = Math.max(size.x, size.y, size.z);
+  if (!(largest > 0) || !Number.isFinite(largest)) throw new ModelError(`(model): “${file}” has no extent (all its points coincide)`);
+  const centre = bounds.getCenter(new Vector3());
+  const scale = MODEL_SIZE / largest;
+  merged.translate(-centre.x, -centre.y, -centre.z);
+  merged.scale(scale, scale, scale);
+  merged.computeBoundingBox();
+  const box = new Box3().copy(merged.boundingBox!);
+  return { geometry: merged, materials, box: { min: round(box.min), max: round(box.max) } };
+}
+
+/** The document's record of a model; the box is rounded so it stays short in links. */
+export function customModelOf(hash: string, file: string, model: ImportedModel): CustomModel {
+  return { hash, file: file.slice(0, 120), min: model.box.min, max: model.box.max };
+}
+
+const round = (v: Vector3): Vec3 => [v.x, v.y, v.z].map((x) => Math.round(x * 1e4) / 1e4) as unknown as Vec3;
+
+/** The mesh's geometry with its scene transform baked in, reduced to position, normal and uv. */
+function modelSpacePart(mesh: Mesh): BufferGeometry {
+  const source = mesh.geometry;
+  const part = new BufferGeometry();
+  part.setAttribute('position', source.attributes.position!.clone());
+  if (source.attributes.normal) part.setAttribute('normal', source.attributes.normal.clone());
+  const count = source.attributes.position!.count;
+  part.setAttribute('uv', source.attributes.uv ? source.attributes.uv.clone() : new BufferAttribute(new Float32Array(count * 2), 2));
+  if (source.index) part.setIndex(source.index.clone());
+  part.applyMatrix4(mesh.matrixWorld);
+  if (!part.attributes.normal) part.computeVertexNormals();
+  return part;
+}
+
+/** mergeGeometries wants all parts indexed or none. */
+function indexed(part: BufferGeometry): BufferGeometry {
+  if (part.index) return part;
+  const count = part.attributes.position!.count;
+  part.setIndex(Array.from({ length: count }, (_, i) => i));
+  return part;
+}
+
+function standardOf(material: Material | undefined): MeshStandardMaterial {
+  if (material instanceof MeshStandardMaterial) {
+    const copy = material.clone() as MeshStandardMaterial;
+    copy.vertexColors = false;
+    return copy;
+  }
+  const source = material as (Material & { color?: MeshStandardMaterial['color']; map?: MeshStandardMaterial['map'] }) | undefined;
+  return new MeshStandardMaterial({ color: source?.color?.clone() ?? 0xcccccc, map: source?.map ?? null, roughness: 0.6, metalness: 0.05 });
+}

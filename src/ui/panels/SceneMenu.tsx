@@ -1,0 +1,76 @@
+// The top bar's Scene menu: copy a link, add a model, and the recent (autosaved) scenes.
+import { useEffect, useRef, useState } from 'react';
+import { copyLink, openRecent, refreshRecent, useSession } from '../session/session';
+import { addModelFile } from './add-model';
+
+const when = (ms: number) => {
+  const date = new Date(ms);
+  const today = new Date().toDateString() === date.toDateString();
+  return today ? date.toLocaleTimeString([], { hour: '2-digit', minute: '2-digit' }) : date.toLocaleString([], { dateStyle: 'medium', timeStyle: 'short' });
+};
+
+export function SceneMenu() {
+  const [open, setOpen] = useState(false);
+  const recent = useSession((state) => state.recent);
+  const current = useSession((state) => state.sceneId);
+  const root = useRef<HTMLDivElement>(null);
+  const modelInput = useRef<HTMLInputElement>(null);
+
+  useEffect(() => {
+    if (!open) return;
+    refreshRecent();
+    const onDown = (event: PointerEvent) => !root.current?.contains(event.target as Node) && setOpen(false);
+    const onKey = (event: KeyboardEvent) => event.key === 'Escape' && setOpen(false);
+    window.addEventListener('pointerdown', onDown);
+    window.addEventListener('keydown', onKey);
+    return () => {
+      window.removeEventListener('pointerdown', onDown);
+      window.removeEventListener('keydown', onKey);
+    };
+  }, [open]);
+
+  const run = (action: () => void) => () => {
+    setOpen(false);
+    action();
+  };
+
+  return (
+    <div className="scene-menu" ref={root}>
+      <button type="button" aria-haspopup="menu" aria-expanded={open} onClick={() => setOpen(!open)}>Scene ▾</button>
+      {open && (
+        <div className="menu" role="menu" aria-label="Scene">
+          <button type="button" role="menuitem" onClick={run(() => void copyLink())}>Copy link <kbd>Ctrl+Shift+C</kbd></button>
+          <button type="button" role="menuitem" onClick={run(() => modelInput.current?.click())}>Add model…</button>
+          <div className="menu-heading">Recent scenes</div>
+          {recent.length === 0 && <div className="menu-empty">None yet: your scenes are kept here as you work.</div>}
+          {recent.map((scene) => (
+            <button
+              key={scene.id}
+              type="button"
+              role="menuitem"
+              className="recent"
+              aria-current={scene.id === current || undefined}
+              disabled={scene.id === current}
+              onClick={run(() => void openRecent(scene.id))}
+            >
+              <span>{scene.name}</span>
+              <small>{scene.id === current ? 'open now' : when(scene.savedAt)}</small>
+            </button>
+          ))}
+        </div>
+      )}
+      <input
+        ref={modelInput}
+        type="file"
+        accept=".glb,.gltf,model/gltf-binary,model/gltf+json"
+        aria-label="Add model file"
+        hidden
+        onChange={(event) => {
+          const file = event.currentTarget.files?.[0];
+          event.currentTarget.value = '';
+          if (file) void addModelFile(file);
+        }}
+      />
+    </div>
+  );
+}
