@@ -50,6 +50,10 @@ export function debounced(save: () => void, wait: number) {
       timer = null;
       save();
     },
+    cancel() {
+      if (timer) clearTimeout(timer);
+      timer = null;
+    },
     get pending() {
       return timer !== null;
     },

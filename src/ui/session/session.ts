@@ -77,8 +77,17 @@ export async function resolveConflict(choice: 'take-over' | 'copy'): Promise<voi
   saver.schedule();
 }
 
+// The document before the latest change: when that change was opening another scene, this is
+// the last state of the scene it replaced, which its own record must keep.
+let docBeforeLatestChange: SceneDoc | null = null;
+
 /** A document just opened from a file or link starts a scene record of its own. */
 export function startNewSceneRecord(): void {
+  const { sceneId, saving } = useSession.getState();
+  if (saver.pending) {
+    saver.cancel();
+    if (saving && docBeforeLatestChange) void saveScene(sceneId, docBeforeLatestChange).catch(() => undefined);
+  }
   void attach(newSceneId()).then(() => saver.schedule());
 }
 
@@ -177,11 +186,13 @@ export async function bootSession(): Promise<void> {
   }
   const ms = performance.now() - started;
   useSession.setState({ boot: { source, ms } });
-  performance.mark('sway:scene-ready', { detail: { source, ms } });
+  performance.mark('sway:scene-ready', { detail: { source, ms, sinceNavigation: performance.now() } });
   refreshRecent();
 
   useScene.subscribe((state, previous) => {
-    if (state.doc !== previous.doc) saver.schedule();
+    if (state.doc === previous.doc) return;
+    docBeforeLatestChange = previous.doc;
+    saver.schedule();
   });
 }
 

@@ -1,0 +1,122 @@
+import { expect, test, type Page } from '@playwright/test';
+import { openApp, openFile, setTime, nextFrames } from './canvas';
+import demo from '../../src/io/demo-scene.json' with { type: 'json' };
+
+/** The canvas as RGBA bytes (the renderer keeps its drawing buffer). */
+async function canvasPixels(page: Page): Promise<{ width: number; height: number; data: number[] }> {
+  return page.evaluate(() => {
+    const canvas = document.querySelector('.viewport canvas') as HTMLCanvasElement;
+    const copy = document.createElement('canvas');
+    copy.width = canvas.width;
+    copy.height = canvas.height;
+    const context = copy.getContext('2d')!;
+    context.drawImage(canvas, 0, 0);
+    return { width: copy.width, height: copy.height, data: Array.from(context.getImageData(0, 0, copy.width, copy.height).data) };
+  });
+}
+
+/** Share of pixels differing by more than a few levels in any channel. */
+function differingShare(a: { data: number[] }, b: { data: number[] }): number {
+  let differing = 0;
+  for (let i = 0; i < a.data.length; i += 4) {
+    if (Math.abs(a.data[i]! - b.data[i]!) > 6 || Math.abs(a.data[i + 1]! - b.data[i + 1]!) > 6 || Math.abs(a.data[i + 2]! - b.data[i + 2]!) > 6) differing++;
+  }
+  return differing / (a.data.length / 4);
+}
+
+const ballOnly = () => {
+  const scene = structuredClone(demo) as Record<string, any>;
+  scene.name = 'Ball only';
+  scene.objects = scene.objects.filter((o: { id: string }) => o.id !== 'fish');
+  scene.tracks = scene.tracks.filter((t: { target: { id: string } }) => t.target.id !== 'fish');
+  return JSON.stringify(scene);
+};
+
+const objectsPanel = (page: Page) => page.getByRole('complementary', { name: 'Objects' });
+
+test('Copy link (Ctrl+Shift+C) → the link in a new page draws the same frame', async ({ page, context, baseURL }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: baseURL });
+  await openApp(page);
+  await setTime(page, 1);
+  await page.locator('.viewport').click({ position: { x: 5, y: 5 } }); // focus the page, not a field
+  await page.keyboard.press('Control+Shift+C');
+  const toast = page.getByRole('status').filter({ hasText: 'Link copied' });
+  await expect(toast).toContainText(/Link copied: [\d,]+ characters\./);
+  const url = await page.evaluate(() => navigator.clipboard.readText());
+  expect(url).toMatch(/#scene=[A-Za-z0-9_-]+$/);
+  expect(url.length).toBeLessThan(1500);
+  console.log(`demo link: ${url.length} characters`);
+  const before = await canvasPixels(page);
+
+  const other = await context.newPage();
+  await openApp(other, url);
+  await expect(other.getByText('Bouncing ball')).toBeVisible();
+  await expect(other).toHaveURL(/\/$/); // the link leaves the address bar once read
+  await setTime(other, 1);
+  await nextFrames(other, 3);
+  const after = await canvasPixels(other);
+  expect(after.width).toBe(before.width);
+  expect(differingShare(before, after)).toBeLessThan(0.002);
+});
+
+test('a cut or changed link says what is wrong, and the scene stays', async ({ page, context, baseURL }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: baseURL });
+  await openApp(page);
+  await page.getByRole('button', { name: 'Copy link' }).click();
+  await expect(page.getByRole('status').filter({ hasText: 'Link copied' })).toBeVisible();
+  const url = await page.evaluate(() => navigator.clipboard.readText());
+
+  await page.goto(url.slice(0, -40));
+  await expect(page.getByRole('alert')).toContainText('Could not open “the link”. Your scene was not changed.');
+  await expect(page.getByRole('alert')).toContainText('(link): is cut short');
+  await expect(page.getByText('Bouncing ball')).toBeVisible();
+
+  await page.goto(url.replace('#scene=', '#scene=%25'));
+  await expect(page.getByRole('alert')).toContainText('which a Sway link never contains');
+});
+
+test('reload brings the autosaved scene back, without the undo history', async ({ page }) => {
+  await openApp(page);
+  await openFile(page, 'ball-only.json', ballOnly());
+  await expect(page.getByText('Ball only')).toBeVisible();
+  await expect(page.getByRole('button', { name: 'Undo' })).toBeEnabled();
+  // The menu lists it once it is kept.
+  await page.getByRole('button', { name: 'Scene ▾' }).click();
+  await expect(page.getByRole('menu', { name: 'Scene' }).getByRole('menuitem', { name: /Ball only.*open now/ })).toBeVisible();
+  await page.keyboard.press('Escape');
+
+  await page.reload();
+  await page.waitForFunction(() => performance.getEntriesByName('sway:scene-ready').length > 0);
+  await expect(page.getByText('Ball only')).toBeVisible();
+  await expect(objectsPanel(page).getByRole('button', { name: /Fish/ })).toHaveCount(0);
+  await expect(page.getByRole('button', { name: 'Undo' })).toBeDisabled();
+  const ready = await page.evaluate(() => (performance.getEntriesByName('sway:scene-ready')[0] as PerformanceMark).detail as { source: string; ms: number; sinceNavigation: number });
+  expect(ready.source).toBe('autosave');
+  console.log(`autosave restored ${ready.ms.toFixed(0)} ms after the app started (${ready.sinceNavigation.toFixed(0)} ms after navigation)`);
+
+  // The demo it replaced is kept too, and can be opened again from Recent scenes.
+  await page.getByRole('button', { name: 'Scene ▾' }).click();
+  await expect(page.getByRole('menuitem', { name: /Ball only/ })).toBeDisabled();
+  await page.getByRole('menuitem', { name: /Bouncing ball/ }).click();
+  await expect(page.getByText('Bouncing ball')).toBeVisible();
+  await expect(objectsPanel(page).getByRole('button', { name: /Fish/ })).toHaveCount(1);
+});
+
+test('a second tab on the same scene warns, and can take it over', async ({ page, context }) => {
+  await openApp(page);
+  await openFile(page, 'ball-only.json', ballOnly());
+  await page.getByRole('button', { name: 'Scene ▾' }).click();
+  await expect(page.getByRole('menuitem', { name: /Ball only.*open now/ })).toBeVisible();
+  await page.keyboard.press('Escape');
+
+  const second = await context.newPage();
+  await openApp(second);
+  await expect(second.getByText('Ball only')).toBeVisible();
+  const warning = second.getByRole('alertdialog', { name: 'Scene open in another tab' });
+  await expect(warning).toContainText('This scene is open in another tab.');
+  await warning.getByRole('button', { name: 'Edit it here instead' }).click();
+  await expect(warning).toHaveCount(0);
+  await expect(page.getByRole('alertdialog')).toContainText('This scene is now being edited in another tab, so this tab stopped saving it.');
+  await page.getByRole('button', { name: 'Keep working on a copy' }).click();
+  await expect(page.getByRole('alertdialog')).toHaveCount(0);
+});
