@@ -1,6 +1,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { openApp, openFile, setTime, nextFrames } from './canvas';
 import demo from '../../src/io/demo-scene.json' with { type: 'json' };
+import { zlibSync } from 'fflate';
 
 /** The canvas as RGBA bytes (the renderer keeps its drawing buffer). */
 async function canvasPixels(page: Page): Promise<{ width: number; height: number; data: number[] }> {
@@ -119,4 +120,15 @@ test('a second tab on the same scene warns, and can take it over', async ({ page
   await expect(page.getByRole('alertdialog')).toContainText('This scene is now being edited in another tab, so this tab stopped saving it.');
   await page.getByRole('button', { name: 'Keep working on a copy' }).click();
   await expect(page.getByRole('alertdialog')).toHaveCount(0);
+});
+
+test('a decompression bomb link is refused in a fraction of a second', async ({ page }) => {
+  const bomb = '#scene=' + Buffer.from(zlibSync(new Uint8Array(64 * 1024 * 1024), { level: 9 })).toString('base64url');
+  await page.goto('/' + bomb);
+  await expect(page.getByRole('alert')).toContainText('inflates to more than the 8 MB a scene may be');
+  await expect(page.getByText('Bouncing ball')).toBeVisible();
+  const ready = await page.evaluate(() => (performance.getEntriesByName('sway:scene-ready')[0] as PerformanceMark).detail as { source: string; ms: number });
+  expect(ready.source).toBe('link');
+  expect(ready.ms).toBeLessThan(1000);
+  console.log(`bomb link of ${bomb.length} characters (64 MB of zeros) refused ${ready.ms.toFixed(0)} ms after the app started`);
 });
