@@ -93,7 +93,10 @@ export function startNewSceneRecord(): void {
 
 /** Reads a `#scene=…` link through the one restore path; on any error the scene stays. */
 export async function openLink(hash: string, atBoot = false): Promise<boolean> {
+  const started = performance.now();
   const decoded = decodeSceneHash(hash);
+  // The figure for a refused bomb: decoding is synchronous, so this is all it costs the page.
+  performance.mark('sway:link-read', { detail: { ok: decoded.ok, chars: hash.length, ms: performance.now() - started } });
   if (!decoded.ok) {
     useScene.setState({ loadReport: { source: 'the link', errors: [decoded.error], warnings: [] } });
     return false;
@@ -114,6 +117,7 @@ export async function reportMissingModels(source: string): Promise<void> {
     ({ index, file }) => `objects[${index}].custom: the model “${file}” is not in this browser; it shows as a grey box of its size (add the file with Add model… to see it)`,
   );
   const report = useScene.getState().loadReport;
+  if (report?.errors.length) return; // a refused link or file is the news; the scene shown is unchanged
   useScene.setState({ loadReport: { source, errors: [], warnings: [...(report?.warnings ?? []), ...lines] } });
 }
 
@@ -165,12 +169,13 @@ export async function bootSession(): Promise<void> {
     if (isSceneHash(location.hash)) void openLink(location.hash).then(clearHash);
   });
 
-  if (isSceneHash(location.hash)) {
-    // The link wins; once read it leaves the address bar, so a reload restores the autosave
-    // (which by then holds the linked scene and any edits) rather than the link's original.
+  // The link wins; once read it leaves the address bar, so a reload restores the autosave
+  // (which by then holds the linked scene and any edits) rather than the link's original.
+  // A link that cannot be read is reported, and the tab goes on as if it had none.
+  const linked = isSceneHash(location.hash) && (await openLink(location.hash, true));
+  if (isSceneHash(location.hash)) clearHash();
+  if (linked) {
     source = 'link';
-    await openLink(location.hash, true);
-    clearHash();
   } else {
     const [latest] = await recentScenes().catch(() => []);
     const record = latest ? await loadSceneRecord(latest.id).catch(() => undefined) : undefined;
