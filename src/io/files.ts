@@ -5,9 +5,11 @@ export function serializeScene(doc: SceneDoc): string {
   return `${JSON.stringify(doc, null, 2)}\n`;
 }
 
+/** `<scene name>.sway.json`, the name as written less what file systems refuse. */
 export function sceneFileName(doc: SceneDoc): string {
-  const stem = doc.name.trim().replace(/[^\p{L}\p{N}]+/gu, '-').replace(/^-|-$/g, '').toLowerCase();
-  return `${stem || 'scene'}.sway.json`;
+  // eslint-disable-next-line no-control-regex
+  const stem = doc.name.replace(/[\u0000-\u001f<>:"/\\|?*]+/g, ' ').replace(/\s+/g, ' ').trim().replace(/^\.+/, '').slice(0, 100);
+  return `${stem || 'Untitled'}.sway.json`;
 }
 
 export function downloadScene(doc: SceneDoc): void {

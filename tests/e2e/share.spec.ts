@@ -134,3 +134,14 @@ test('a decompression bomb link is refused in a fraction of a second', async ({ 
   expect(read.ms).toBeLessThan(2000);
   console.log(`bomb link of ${bomb.length} characters (64 MB of zeros) refused in ${read.ms.toFixed(0)} ms`);
 });
+
+test('Save writes “<scene name>.sway.json”, which Open… reads back', async ({ page }) => {
+  await openApp(page);
+  const download = page.waitForEvent('download');
+  await page.getByRole('button', { name: 'Save' }).click();
+  const file = await download;
+  expect(file.suggestedFilename()).toBe('Bouncing ball (paper Figure 2 e–h).sway.json');
+  const text = await (await file.createReadStream()).toArray().then((chunks) => Buffer.concat(chunks).toString('utf8'));
+  await openFile(page, file.suggestedFilename(), text.replace('Bouncing ball (paper Figure 2 e–h)', 'Saved and opened'));
+  await expect(page.getByText('Saved and opened')).toBeVisible();
+});
