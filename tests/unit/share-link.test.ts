@@ -91,7 +91,9 @@ describe('share links', () => {
     const error = errorOf(hash);
     const ms = performance.now() - start;
     expect(error).toMatch(/inflates to more than the 8 MB/);
-    expect(ms).toBeLessThan(500);
+    // ~50 ms warm on an idle core; the bound is loose so a busy machine (browser tests beside it) passes.
+    // What makes it fast is that inflating stops at 8 MB, whatever the bomb would reach.
+    expect(ms).toBeLessThan(1000);
     console.log(`bomb link of ${hash.length} characters refused in ${ms.toFixed(0)} ms`);
   });
 
