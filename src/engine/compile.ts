@@ -8,6 +8,7 @@ import { packCurve, type PackedCurve } from './curve';
 import { LATTICE_FLOATS, type LatticeBox } from './ffd';
 import { LatticeAccumulator } from './lattice-accumulator';
 import modelCatalog from './model-catalog.json';
+import { objectBox } from './model-box';
 import { bakePath, type BakedPath } from './path';
 import type { Pose } from './pose';
 import { actionModule, effectModule } from './registry';
@@ -72,7 +73,7 @@ export function compileScene(doc: SceneDoc): CompiledScene {
   };
 
   const objects = doc.objects.map((o) => ({
-    box: modelBox(o.model),
+    box: objectBox(o),
     basePosition: new Vector3(...o.position),
     baseQuaternion: new Quaternion().setFromEuler(new Euler(o.rotation[0] * DEG, o.rotation[1] * DEG, o.rotation[2] * DEG, 'XYZ')),
     baseScale: new Vector3(...o.scale),

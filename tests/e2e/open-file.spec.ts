@@ -64,7 +64,7 @@ test('a huge file is refused before it is read; objects with an unknown model or
   bad.objects[2].position = [0, 'high', 0];
   await openFile(page, 'bad-objects.json', JSON.stringify(bad));
   const report = page.getByRole('status').filter({ hasText: 'Opened' });
-  await expect(report).toContainText('objects[1].model: expected "ball" or "duck" or "fish" or "floor", got "teapot"; dropped object "ball"');
+  await expect(report).toContainText('objects[1].model: expected "ball" or "duck" or "fish" or "floor" or "custom", got "teapot"; dropped object "ball"');
   await expect(report).toContainText('objects[2].position[1]: expected a number, got "high"; dropped object "fish"');
   await expect(report).toContainText('tracks[0].target.id: no object "ball" in this scene; dropped track "ball-path"');
   const objects = page.getByRole('complementary', { name: 'Objects' });
