@@ -88,18 +88,23 @@ report('evaluate stress', stressFigure!);
 report('mixer stress', mixerFigure!);
 console.log(`# evaluate stress / mixer stress: ${(stressFigure!.median / mixerFigure!.median).toFixed(2)}× (medians)`);
 
-/** Heap growth over 10,000 evaluations after a collection: the per-frame loop must allocate nothing. */
-function heapGrowth(doc: SceneDoc, frames = 10_000): number {
+/**
+ * Heap growth over 10,000 calls after a collection. The per-frame loop must allocate nothing; the
+ * same loop around a function that does nothing measures what the loop itself costs (the time
+ * argument, a double, is boxed for each call), and is subtracted.
+ */
+function heapGrowth(frame: (t: number) => unknown, frames = 10_000): number {
   const gc = (globalThis as { gc?: () => void }).gc;
   if (!gc) throw new Error('run the bench with node --expose-gc (npm run bench does)');
   gc();
   const before = process.memoryUsage().heapUsed;
-  for (let i = 0; i < frames; i++) evaluate(doc, stressTime(i));
-  const grown = process.memoryUsage().heapUsed - before;
-  return grown;
+  for (let i = 0; i < frames; i++) frame(stressTime(i));
+  return process.memoryUsage().heapUsed - before;
 }
-const idle = heapGrowth(loadDemoScene(), 0); // what measuring itself costs
-console.log(`evaluate stress heap growth: ${Math.max(0, heapGrowth(stress) - idle)} bytes over 10000 frames`);
+let sink = 0;
+const loopOnly = heapGrowth((t) => (sink += t > 1e9 ? 1 : 0));
+const growth = heapGrowth((t) => evaluate(stress, t));
+console.log(`evaluate stress heap growth: ${Math.max(0, growth - loopOnly)} bytes over 10000 frames${sink ? '' : ''}`);
 
 const random = mulberry32(10_000);
 const box: LatticeBox = { min: [-0.5, -0.5, -0.5], max: [0.5, 0.5, 0.5] };

@@ -66,12 +66,14 @@ export class LatticeAccumulator {
     }
     this.deformed = true;
     const c = coefficients;
+    const { scale, shift, rest } = this;
     for (let a = 0; a < 3; a++) {
-      const s = this.scale[a]! - 1, b = this.shift[a]!;
-      for (let q = 0; q < 4; q++) c[4 * a + q] = s * this.rest[4 * a + q]! + b;
+      const s = scale[a]! - 1, b = shift[a]!;
+      for (let q = 0; q < 4; q++) c[4 * a + q] = s * rest[4 * a + q]! + b;
+      // Reset by hand: TypedArray.fill is a runtime call, dear at this rate.
+      scale[a] = 1;
+      shift[a] = 0;
     }
-    this.scale.fill(1);
-    this.shift.fill(0);
     this.scaled = false;
     let first = 0;
     // The commonest case, one bend (with or without scaling), writes each control point once.

@@ -139,8 +139,23 @@ export interface EffectModule<Schema extends z.ZodObject = z.ZodObject> {
   curve(input: CurveInput): readonly CurvePoint[];
 }
 
+/**
+ * Every Action module gets the same object shape (optional fields filled in, one key order), so
+ * the frame loop's `track.action.apply` is a monomorphic load rather than a megamorphic one.
+ */
 export function defineAction<Schema extends z.ZodObject, Prepared>(module: ActionModule<Schema, Prepared>): ActionModule<Schema, Prepared> {
-  return module;
+  return {
+    type: module.type,
+    label: module.label,
+    phase: module.phase,
+    hold: module.hold,
+    usesProgressRate: module.usesProgressRate ?? false,
+    params: module.params,
+    fields: module.fields,
+    help: module.help ?? '',
+    prepare: module.prepare,
+    apply: module.apply,
+  };
 }
 
 export function defineEffect<Schema extends z.ZodObject>(module: EffectModule<Schema>): EffectModule<Schema> {

@@ -45,6 +45,8 @@ const sines = new Float64Array(LATTICE_POINTS);
 const halfVersines = new Float64Array(LATTICE_POINTS);
 const pairAlongLength = new Float64Array(LATTICE_POINTS);
 const pairAlongDirection = new Float64Array(LATTICE_POINTS);
+/** Each pair's displacement as a vector, xyz. */
+const pairVectors = new Float64Array(LATTICE_POINTS * 3);
 
 /** A prepared bend of one object's lattice: adds its displacement at `amount` (0 = rest, 1 = full). */
 export class BendWriter implements LatticeWriter {
@@ -55,8 +57,8 @@ export class BendWriter implements LatticeWriter {
   private readonly pairLength: Uint8Array;
   private readonly pairAcross: Float64Array;
   private readonly pairPinWeight: Float64Array;
-  /** Each control point's pair. */
-  private readonly pointPair: Uint8Array;
+  /** Each control point's pair, as the offset of its vector in `pairVectors`. */
+  private readonly pointOffset: Uint8Array;
 
   constructor(
     readonly length: Vector3,
@@ -70,14 +72,14 @@ export class BendWriter implements LatticeWriter {
     const same = (x: number, y: number) => Math.abs(x - y) < 1e-12;
     const lengths: number[] = [];
     const pairs: { u: number; a: number; weight: number }[] = [];
-    this.pointPair = new Uint8Array(LATTICE_POINTS);
+    this.pointOffset = new Uint8Array(LATTICE_POINTS);
     points.forEach(({ s, a }, p) => {
       let u = lengths.findIndex((d) => same(d, s));
       if (u < 0) u = lengths.push(s) - 1;
       let k = pairs.findIndex((pair) => pair.u === u && same(pair.a, a));
       if (k < 0) k = pairs.push({ u, a, weight: 0 }) - 1;
       pairs[k]!.weight += pinWeights[p]!;
-      this.pointPair[p] = k;
+      this.pointOffset[p] = 3 * k;
     });
     this.lengths = Float64Array.from(lengths);
     this.pairLength = Uint8Array.from(pairs, (pair) => pair.u);
@@ -107,65 +109,50 @@ export class BendWriter implements LatticeWriter {
       pinS += this.pairPinWeight[q]! * ds;
       pinA += this.pairPinWeight[q]! * da;
     }
-    for (let q = 0; q < pairs; q++) {
-      pairAlongLength[q] = pairAlongLength[q]! - pinS;
-      pairAlongDirection[q] = pairAlongDirection[q]! - pinA;
+    const lx = this.length.x, ly = this.length.y, lz = this.length.z;
+    const dx = this.direction.x, dy = this.direction.y, dz = this.direction.z;
+    for (let q = 0, v = 0; q < pairs; q++, v += 3) {
+      const ds = pairAlongLength[q]! - pinS;
+      const da = pairAlongDirection[q]! - pinA;
+      pairVectors[v] = ds * lx + da * dx;
+      pairVectors[v + 1] = ds * ly + da * dy;
+      pairVectors[v + 2] = ds * lz + da * dz;
     }
     return true;
   }
 
   addTo(lattice: Float32Array): void {
     if (!this.turn()) return;
-    const lx = this.length.x, ly = this.length.y, lz = this.length.z;
-    const dx = this.direction.x, dy = this.direction.y, dz = this.direction.z;
+    const offsets = this.pointOffset;
     for (let p = 0, w = 0; p < LATTICE_POINTS; p++, w += 3) {
-      const q = this.pointPair[p]!;
-      const ds = pairAlongLength[q]!, da = pairAlongDirection[q]!;
-      lattice[w] = lattice[w]! + ds * lx + da * dx;
-      lattice[w + 1] = lattice[w + 1]! + ds * ly + da * dy;
-      lattice[w + 2] = lattice[w + 2]! + ds * lz + da * dz;
+      const v = offsets[p]!;
+      lattice[w] = lattice[w]! + pairVectors[v]!;
+      lattice[w + 1] = lattice[w + 1]! + pairVectors[v + 1]!;
+      lattice[w + 2] = lattice[w + 2]! + pairVectors[v + 2]!;
     }
   }
 
   /**
-   * The fused pass for the common case, one bend along the object's axes: writes the separable
-   * offsets (12 coefficients, [4 · axis + index]) with the bend added, each point once.
+   * The fused pass for the common case, one bend: writes the separable offsets (12 coefficients,
+   * [4 · axis + index]) with the bend added, each control point once and without reading back.
    */
   writeOver(lattice: Float32Array, separable: Float64Array): boolean {
-    const l = this.lengthAxis, d = this.directionAxis;
-    if (l < 0 || d < 0) return false;
-    const bent = this.turn();
-    const ls = this.length.getComponent(l), ds = this.direction.getComponent(d);
+    if (!this.turn()) return false;
+    const offsets = this.pointOffset;
     for (let k = 0, p = 0, w = 0; k < 4; k++) {
       const z = separable[8 + k]!;
       for (let j = 0; j < 4; j++) {
         const y = separable[4 + j]!;
         for (let i = 0; i < 4; i++, p++, w += 3) {
-          lattice[w] = separable[i]!;
-          lattice[w + 1] = y;
-          lattice[w + 2] = z;
-          if (!bent) continue;
-          const q = this.pointPair[p]!;
-          lattice[w + l] = lattice[w + l]! + ls * pairAlongLength[q]!;
-          lattice[w + d] = lattice[w + d]! + ds * pairAlongDirection[q]!;
+          const v = offsets[p]!;
+          lattice[w] = separable[i]! + pairVectors[v]!;
+          lattice[w + 1] = y + pairVectors[v + 1]!;
+          lattice[w + 2] = z + pairVectors[v + 2]!;
         }
       }
     }
     return true;
   }
-
-  /** The lattice axis (0, 1, 2) that L and D lie along, or -1 when they lie across the axes. */
-  private get lengthAxis(): number {
-    return axisOf(this.length);
-  }
-  private get directionAxis(): number {
-    return axisOf(this.direction);
-  }
-}
-
-function axisOf(v: Vector3): number {
-  const ax = Math.abs(v.x), ay = Math.abs(v.y), az = Math.abs(v.z);
-  return ax === 1 && ay === 0 && az === 0 ? 0 : ay === 1 && ax === 0 && az === 0 ? 1 : az === 1 && ax === 0 && ay === 0 ? 2 : -1;
 }
 
 export interface BendGeometry {
