@@ -6,6 +6,8 @@ import { deformPositions, LATTICE_FLOATS, type LatticeBox } from '../src/engine/
 import type { SceneDoc } from '../src/engine/schema';
 import { loadDemoScene } from '../src/io/demo';
 import { parseScene } from '../src/io/restore';
+import { parseSceneHash, toBase64Url } from '../src/io/share-link';
+import { zlibSync } from 'fflate';
 import { stressSceneInput } from '../tests/fixtures/stress-scene';
 import { mulberry32 } from '../tests/unit/helpers/random';
 
@@ -112,3 +114,7 @@ const offsets = Float32Array.from({ length: LATTICE_FLOATS }, () => (random() - 
 const vertices = Float32Array.from({ length: 30_000 }, () => random() - 0.5);
 const deformed = new Float32Array(vertices.length);
 report('ffd cpu 10k vertices', measure([() => deformPositions(box, offsets, vertices, deformed)], 2, 40, 10)[0]!);
+
+// A share link that inflates to 64 MB of zeros is refused once its output passes the document limit.
+const bomb = '#scene=' + toBase64Url(zlibSync(new Uint8Array(64 * 1024 * 1024), { level: 9 }));
+report('refuse bomb link (64 MB of zeros)', measure([() => { if (parseSceneHash(bomb).ok) throw new Error('bomb accepted'); }], 1, 15, 2)[0]!);

@@ -11,10 +11,10 @@ import modelCatalog from './model-catalog.json';
 import { objectBox } from './model-box';
 import { bakePath, type BakedPath } from './path';
 import type { Pose } from './pose';
-import { actionModule, effectModule } from './registry';
-import { PHASE_ORDER, type ActionModule, type ObjectFrame } from './registry/types';
+import { actionModule, actionParamsOf, effectModule, STYLIZATIONS } from './registry';
+import { PHASE_ORDER, type ActionModule, type CurveSite, type ObjectFrame } from './registry/types';
 import type { ClipTiming, ScheduleCursor } from './schedule';
-import type { MotionPath, SceneDoc } from './schema';
+import type { CurvePoint, MotionPath, SceneDoc, Track } from './schema';
 
 export type { Pose } from './pose';
 
@@ -39,6 +39,8 @@ export interface CompiledObject {
 }
 
 export interface CompiledScene {
+  /** Each clip's Animation curve after phase 0 (Effects' rules and rewrites), by clip id. */
+  curves: Map<string, readonly CurvePoint[]>;
   objects: CompiledObject[];
   /** In evaluation order: by phase (position, orientation, lattice), then document order. */
   tracks: CompiledTrack[];
@@ -79,27 +81,48 @@ export function compileScene(doc: SceneDoc): CompiledScene {
     baseScale: new Vector3(...o.scale),
   }));
 
-  const tracks: CompiledTrack[] = [];
+  // Phase 0: each clip's curve by its Effect's rule (a Custom Effect node uses the curve as drawn,
+  // §5.3), then the Effects that rewrite other tracks' curves (squash pauses, §5.2).
+  const live: { track: Track; targets: Int32Array; sites: CurveSite[] }[] = [];
   for (const track of doc.tracks) {
     if (track.muted || track.clips.length === 0) continue;
     const memberIds = track.target.kind === 'object' ? [track.target.id] : (groups.get(track.target.id) ?? []);
     const targets = Int32Array.from(memberIds.map((id) => objectIndex.get(id) ?? -1).filter((i) => i >= 0));
     if (targets.length === 0) continue;
     const cluster = trackCluster(doc, track);
-    const action = actionModule(cluster.action);
     const effect = effectModule(track.stylization);
-    const clips = [...track.clips]
-      .sort((a, b) => a.start - b.start)
-      .map((clip): CompiledClip => ({
+    const siblings = [...track.clips].sort((a, b) => a.start - b.start);
+    const sites = siblings.map((clip, index): CurveSite => ({
+      track,
+      action: cluster.action,
+      clip,
+      points: sortedPoints(cluster.custom ? cluster.curve : effect.curve({ points: cluster.curve, clip, siblings, index })),
+    }));
+    live.push({ track, targets, sites });
+  }
+  const allSites = live.flatMap((l) => l.sites);
+  for (const stylization of STYLIZATIONS) {
+    const effect = effectModule(stylization);
+    if (!effect.rewriteCurves) continue;
+    const mine = allSites.filter((site) => site.track.stylization === stylization);
+    if (mine.length) effect.rewriteCurves(mine, allSites);
+  }
+
+  const tracks: CompiledTrack[] = live.map(({ track, targets, sites }) => {
+    const cluster = trackCluster(doc, track);
+    const action = actionModule(cluster.action);
+    const clips = sites.map(({ clip, points }): CompiledClip => {
+      const params = actionParamsOf(track.stylization, cluster.action, clip.params);
+      return {
         start: clip.start,
         duration: clip.duration,
         reverse: clip.direction === 'reverse',
-        // Phase 0: the Effect's curve rule (a Custom Effect node uses the curve as drawn, §5.3).
-        curve: packCurve(cluster.custom ? cluster.curve : effect.curve({ points: cluster.curve, clip })),
-        prepared: Array.from(targets, (o) => action.prepare(clip.params, { box: objects[o]!.box, path })),
-      }));
-    tracks.push({ action, targets, clips, cursor: { index: 0 } });
-  }
+        curve: packCurve(points),
+        prepared: Array.from(targets, (o) => action.prepare(params, { box: objects[o]!.box, path })),
+      };
+    });
+    return { action, targets, clips, cursor: { index: 0 } };
+  });
   // A stable sort: within a phase, document order (Rotate clips compose in track order).
   tracks.sort((a, b) => PHASE_ORDER[a.action.phase] - PHASE_ORDER[b.action.phase]);
 
@@ -116,10 +139,15 @@ export function compileScene(doc: SceneDoc): CompiledScene {
   const frames = objects.map((object, o): ObjectFrame => ({
     pose: poses[o]!,
     box: object.box,
+    baseQuaternion: object.baseQuaternion,
+    baseScale: object.baseScale,
     motion: { position: new Vector3(), velocity: new Vector3(), tangent: new Vector3(), path: null, progress: 0, clipStart: -Infinity },
     align: new Quaternion(),
     spin: new Quaternion(),
     lattice: new LatticeAccumulator(object.box, latticeTracks[o]!),
   }));
-  return { objects, tracks, frames, poses };
+  const curves = new Map(allSites.map((site) => [site.clip.id, site.points]));
+  return { curves, objects, tracks, frames, poses };
 }
+
+const sortedPoints = (points: readonly CurvePoint[]) => [...points].sort((a, b) => a.time - b.time);

@@ -9,7 +9,9 @@ import { compileScene, type CompiledScene, type Pose } from './compile';
 import { sampleCurve } from './curve';
 import type { TrackSample } from './registry/types';
 import { sampleSchedule } from './schedule';
-import type { SceneDoc } from './schema';
+import { trackCluster } from './cluster';
+import { effectModule } from './registry';
+import type { Clip, CurvePoint, SceneDoc, Track } from './schema';
 
 const compiled = new WeakMap<SceneDoc, CompiledScene>();
 const sample: TrackSample = { progress: 0.5, progressRate: 0.5, clip: 0, local: 0.5, localRate: 0.5, start: 0.5, curve: new Float64Array(8) };
@@ -18,6 +20,20 @@ export function compiledSceneOf(doc: SceneDoc): CompiledScene {
   let scene = compiled.get(doc);
   if (!scene) compiled.set(doc, (scene = compileScene(doc)));
   return scene;
+}
+
+/**
+ * A clip's Animation curve as it runs: its Effect's rule, and rewrites by other tracks' Effects
+ * (the pauses squash clips add to a motion path). For the inspector's Animation Curve plot.
+ */
+export function clipCurve(doc: SceneDoc, track: Track, clip: Clip): readonly CurvePoint[] {
+  const compiled = compiledSceneOf(doc).curves.get(clip.id);
+  if (compiled) return compiled;
+  // A muted track is not compiled: its own rule alone.
+  const cluster = trackCluster(doc, track);
+  if (cluster.custom) return cluster.curve;
+  const siblings = [...track.clips].sort((a, b) => a.start - b.start);
+  return effectModule(track.stylization).curve({ points: cluster.curve, clip, siblings, index: siblings.indexOf(clip) });
 }
 
 export function evaluate(doc: SceneDoc, t: number): readonly Pose[] {

@@ -326,11 +326,12 @@ describe('clip parameters are keyed by the Action the cluster runs', () => {
 });
 
 describe('a saved version-1 file (tests/unit/fixtures/version-1-saved.sway.json)', () => {
-  it('loads as it was saved, with no warnings', () => {
+  it('loads as it was saved, with no warnings (parameters added since get their defaults)', () => {
     const text = readFileSync(new URL('./fixtures/version-1-saved.sway.json', import.meta.url), 'utf8');
     const { doc, warnings } = accepted(text);
     expect(warnings).toEqual([]);
-    expect(doc).toEqual(JSON.parse(text));
+    expect(doc).toMatchObject(JSON.parse(text));
+    expect(doc.tracks.find((t) => t.stylization === 'scale')!.clips[0]!.params.preserveVolume).toBe('off');
   });
 });
 

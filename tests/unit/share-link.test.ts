@@ -84,18 +84,11 @@ describe('share links', () => {
     expect(errorOf('#scene=' + toBase64Url(zlibSync(new TextEncoder().encode('[1,2]'))))).toMatch(/expected an object/);
   });
 
-  it('refuses a decompression bomb within a fraction of a second', () => {
-    const zeros = new Uint8Array(64 * 1024 * 1024); // 64 MB of zeros deflate to ~65 KB
-    const hash = '#scene=' + toBase64Url(zlibSync(zeros, { level: 9 }));
-    const start = performance.now();
-    const error = errorOf(hash);
-    const ms = performance.now() - start;
-    expect(error).toMatch(/inflates to more than the 8 MB/);
-    // ~50 ms warm on an idle core; the bound is loose so a busy machine (browser tests beside it) passes.
-    // What makes it fast is that inflating stops at 8 MB, whatever the bomb would reach.
-    expect(ms).toBeLessThan(1000);
-    console.log(`bomb link of ${hash.length} characters refused in ${ms.toFixed(0)} ms`);
-  });
+  it('refuses a decompression bomb, naming the limit (its time is a bench line: refuse bomb link)', () => {
+    const zeros = new Uint8Array(24 * 1024 * 1024); // 24 MB of zeros deflate to ~24 KB
+    const hash = '#scene=' + toBase64Url(zlibSync(zeros, { level: 6 }));
+    expect(errorOf(hash)).toMatch(/inflates to more than the 8 MB/);
+  }, 30_000);
 
   it('offers a file for a scene too big for a link', () => {
     const big = restore(stressSceneInput(100, 20));

@@ -11,6 +11,7 @@ import { bendEffect } from './effects/bend';
 import { motionPathEffect } from './effects/motion-path';
 import { rotateEffect } from './effects/rotate';
 import { scaleEffect } from './effects/scale';
+import { squashStretchEffect } from './effects/squash-stretch';
 import type { ActionModule, EffectModule, FieldSpec } from './types';
 
 /** paper §5.1.3: the Action nodes. */
@@ -27,6 +28,7 @@ export const EFFECTS = {
   scale: scaleEffect,
   rotate: rotateEffect,
   bend: bendEffect,
+  squashStretch: squashStretchEffect,
 } as const;
 
 export type ActionType = keyof typeof ACTIONS;
@@ -68,15 +70,33 @@ export function clipParamsSchema(effect: Stylization, action: ActionType): z.Zod
   const key = `${effect}/${action}`;
   let schema = paramSchemas.get(key);
   if (!schema) {
-    schema = z.object({ ...actionModule(action).params.shape, ...effectModule(effect).params.shape });
+    const module = effectModule(effect);
+    schema = effectDrivesAction(effect, action) ? module.params : z.object({ ...actionModule(action).params.shape, ...module.params.shape });
     paramSchemas.set(key, schema);
   }
   return schema;
 }
 
+/** Whether the Effect computes its Action's parameters itself (EffectModule.actionParams). */
+export function effectDrivesAction(effect: Stylization, action: ActionType): boolean {
+  const module = effectModule(effect);
+  return module.actionParams !== undefined && module.action === action;
+}
+
+/** The parameters the Action is prepared with, for a clip of `effect` running `action`. */
+export function actionParamsOf(effect: Stylization, action: ActionType, params: Record<string, unknown>): Record<string, unknown> {
+  return effectDrivesAction(effect, action) ? effectModule(effect).actionParams!(params) : params;
+}
+
 /** The inspector's fields for a clip of `effect` running `action`: the Action's, then the Effect's. */
 export function clipFields(effect: Stylization, action: ActionType): readonly FieldSpec[] {
-  return [...actionModule(action).fields, ...effectModule(effect).fields];
+  const own = effectModule(effect).fields;
+  return effectDrivesAction(effect, action) ? own : [...actionModule(action).fields, ...own];
+}
+
+/** Help text for the inspector: the Effect's, else its Action's. */
+export function clipHelp(effect: Stylization, action: ActionType): string {
+  return effectModule(effect).help || (effectDrivesAction(effect, action) ? '' : actionModule(action).help) || '';
 }
 
 /** Default parameters of a new clip: every parameter that has a default (a path is chosen when it is added). */

@@ -7,7 +7,7 @@ import type { PackedCurve } from '../curve';
 import type { LatticeBox } from '../ffd';
 import type { LatticeAccumulator } from '../lattice-accumulator';
 import type { BakedPath } from '../path';
-import type { Clip, CurvePoint } from '../schema';
+import type { Clip, CurvePoint, Track } from '../schema';
 import type { Pose } from '../pose';
 
 /**
@@ -45,6 +45,9 @@ export interface MotionContext {
 export interface ObjectFrame {
   pose: Pose;
   box: LatticeBox;
+  /** The object's own rotation and scale (before any clip). */
+  baseQuaternion: Quaternion;
+  baseScale: Vector3;
   motion: MotionContext;
   /** paper §4.2.2 Is Rotate To Path: the rotation aligning the object's axis to the path. */
   align: Quaternion;
@@ -120,6 +123,18 @@ export interface CurveInput {
   /** The Animation node's points. */
   points: readonly CurvePoint[];
   clip: Clip;
+  /** The clips of its track, sorted by start, and the clip's index among them. */
+  siblings: readonly Clip[];
+  index: number;
+}
+
+/** A clip's Animation curve during phase 0, open to rewriting by other tracks' Effects. */
+export interface CurveSite {
+  track: Track;
+  action: string;
+  clip: Clip;
+  /** The curve's points, sorted by time; a rewrite replaces them. */
+  points: CurvePoint[];
 }
 
 /** paper §5.1.2: an Effect node, i.e. a preset stylization of the library. */
@@ -130,6 +145,8 @@ export interface EffectModule<Schema extends z.ZodObject = z.ZodObject> {
   readonly description: string;
   /** An SVG path in a 20 × 20 box, drawn as a line icon. */
   readonly icon: string;
+  /** Its clips' colour on the timeline. */
+  readonly color: string;
   /** The Action node its preset cluster connects. */
   readonly action: string;
   /** Parameters of its own, beside its Action's (none for the basic manipulations). */
@@ -137,6 +154,19 @@ export interface EffectModule<Schema extends z.ZodObject = z.ZodObject> {
   readonly fields: readonly FieldSpec[];
   /** paper §5.2: the preset's rule for its Animation curve (Slow-in and slow-out sets the end tangents). */
   curve(input: CurveInput): readonly CurvePoint[];
+  /**
+   * paper §5.1.2: an Effect node may compute its Action's parameters from the clip's ("calls on
+   * the connected nodes"). When it does, a clip running its own Action stores only the Effect's
+   * parameters and the inspector shows only the Effect's fields.
+   */
+  actionParams?(params: z.infer<Schema>): Record<string, unknown>;
+  /**
+   * Phase 0, after every clip's own curve is built: rewrites curves of other tracks (squash and
+   * stretch adds pauses to the motion paths it overlaps, §5.2). `mine` are this Effect's sites.
+   */
+  rewriteCurves?(mine: readonly CurveSite[], all: readonly CurveSite[]): void;
+  /** Shown under its fields in the inspector. */
+  readonly help?: string;
 }
 
 /**

@@ -1,9 +1,7 @@
 // paper §4.2.1 and §4.2.3: parameters every clip has — Clip Direction, Easing with its speeds
 // (Slow-in exposes End Speed, Slow-out Start Speed, None both), and the Animation Curve.
-import { useMemo } from 'react';
 import type { ResolvedCluster } from '../../engine/cluster';
-import { easedCurvePoints } from '../../engine/curve';
-import type { Clip, EasingMode } from '../../engine/schema';
+import type { Clip, CurvePoint, EasingMode } from '../../engine/schema';
 import { setClipDirection, setClipEasing } from '../../store/edits';
 import { useScene } from '../../store/scene-store';
 import { patchEasing } from './clip-edits';
@@ -28,11 +26,10 @@ export function exposedSpeeds(mode: EasingMode): { start: boolean; end: boolean 
   return { start: mode === 'slowOut' || mode === 'none', end: mode === 'slowIn' || mode === 'none' };
 }
 
-export function CommonSection({ clip, cluster }: { clip: Clip; cluster: ResolvedCluster }) {
+/** `curve`: the clip's Animation curve as it runs (engine clipCurve: Easing, and pauses from squash clips). */
+export function CommonSection({ clip, cluster, curve }: { clip: Clip; cluster: ResolvedCluster; curve: readonly CurvePoint[] }) {
   const clipId = clip.id;
   const { easing } = clip;
-  // A custom cluster's curve is used as the node graph defines it; Easing only rewrites presets'.
-  const points = useMemo(() => (cluster.custom ? [...cluster.curve] : easedCurvePoints(cluster.curve, easing)), [cluster, easing]);
   const speeds = exposedSpeeds(easing.mode);
   const apply = useScene.getState().apply;
 
@@ -88,7 +85,7 @@ export function CommonSection({ clip, cluster }: { clip: Clip; cluster: Resolved
       )}
       <div className="field">
         <span className="field-label">Animation Curve</span>
-        <CurvePlot points={points} direction={clip.direction} />
+        <CurvePlot points={curve} direction={clip.direction} />
       </div>
     </Section>
   );

@@ -7,6 +7,7 @@ import { findClip, type ClipLocation } from '../../store/edits';
 import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';
 import { trackCluster } from '../../engine/cluster';
+import { clipCurve } from '../../engine/evaluate';
 import { applyTiming } from './clip-edits';
 import { CommonSection } from './CommonSection';
 import { ObjectSection } from './ObjectSection';
@@ -22,7 +23,7 @@ function ClipInspector({ doc, location }: { doc: SceneDoc; location: ClipLocatio
       <h2 className="inspector-heading">
         {presetInfo(track.stylization).label} — {targetName(doc, track.target)}
       </h2>
-      <CommonSection clip={clip} cluster={cluster} />
+      <CommonSection clip={clip} cluster={cluster} curve={clipCurve(doc, track, clip)} />
       <Section title="Timing">
         <NumberField label="Start" unit="s" value={clip.start} range={START_RANGE} onCommit={(start) => applyTiming(clip.id, { start })} />
         <NumberField

@@ -1,7 +1,7 @@
 // paper §4.2: the parameters of the selected clip's stylization, as its cluster's Action and
 // Effect modules declare them (registry/types.ts FieldSpec). Nothing here knows a stylization.
 import type { ResolvedCluster } from '../../engine/cluster';
-import { actionModule, clipFields, clipParamsSchema, effectModule } from '../../engine/registry';
+import { actionModule, clipFields, clipHelp, clipParamsSchema, effectModule } from '../../engine/registry';
 import type { FieldSpec } from '../../engine/registry/types';
 import type { Clip, MotionPath, Stylization, Vec3 } from '../../engine/schema';
 import { paramRange } from '../fields/ranges';
@@ -53,6 +53,7 @@ export function StylizationSection({ stylization, cluster, clip, paths }: { styl
   const action = actionModule(cluster.action);
   const schema = clipParamsSchema(stylization, cluster.action);
   const title = effect.action === cluster.action ? effect.label : `${effect.label} (${action.label})`;
+  const help = clipHelp(stylization, cluster.action);
   return (
     <Section title={`${title} parameters`}>
       {clipFields(stylization, cluster.action)
@@ -60,7 +61,7 @@ export function StylizationSection({ stylization, cluster, clip, paths }: { styl
         .map((field) => (
           <ParamField key={field.key} field={field} clip={clip} schema={schema} paths={paths} />
         ))}
-      {action.help && <p className="hint">{action.help}</p>}
+      {help && <p className="hint">{help}</p>}
     </Section>
   );
 }

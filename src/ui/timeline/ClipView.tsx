@@ -3,6 +3,7 @@
 // live and is one undo step; a drop that would overlap is refused and shown in red.
 import { memo, useRef, useState, type PointerEvent as ReactPointerEvent } from 'react';
 import { presetInfo } from '../../engine/presets';
+import { effectModule } from '../../engine/registry';
 import type { Clip, Track } from '../../engine/schema';
 import { moveClips, trimClip } from '../../store/edits';
 import { usePlayback } from '../../store/playback';
@@ -107,7 +108,7 @@ export const ClipView = memo(function ClipView({ track, clip, zoom, selected }: 
         aria-pressed={selected}
         data-clip-id={clip.id}
         className={`clip clip-${track.stylization}${selected ? ' selected' : ''}${track.muted ? ' muted' : ''}`}
-        style={{ left: clip.start * zoom, width: Math.max(2, clip.duration * zoom) }}
+        style={{ left: clip.start * zoom, width: Math.max(2, clip.duration * zoom), background: effectModule(track.stylization).color }}
         title={`${label} · ${clip.start.toFixed(2)}–${(clip.start + clip.duration).toFixed(2)} s`}
         onPointerDown={onPointerDown}
         onPointerMove={onPointerMove}

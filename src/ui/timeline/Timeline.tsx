@@ -1,6 +1,7 @@
 // The timeline sequencer (paper §4.1, Figure 1c): a row per object and per group with its tracks
 // of clips, a ruler to scrub, the playhead, zoom and marquee selection. It re-renders when the
 // document, the selection or the zoom change, never when the playhead moves.
+import { effectModule } from '../../engine/registry';
 import { useMemo, useRef, useState, type PointerEvent, type WheelEvent } from 'react';
 import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';
@@ -93,7 +94,7 @@ export function Timeline() {
                     {isCollapsed &&
                       row.tracks.flatMap((track) =>
                         track.clips.map((clip) => (
-                          <div key={clip.id} className={`clip-summary clip-${track.stylization}`} style={{ left: clip.start * zoom, width: clip.duration * zoom }} />
+                          <div key={clip.id} className={`clip-summary clip-${track.stylization}`} style={{ left: clip.start * zoom, width: clip.duration * zoom, background: effectModule(track.stylization).color }} />
                         )),
                       )}
                   </div>

@@ -2,6 +2,8 @@
 // back. The scale interpolates from Start to End Scale by progress. Scale clips on one object
 // compose by multiplying (two 2× make 4×), each about its own centre: the lattice keeps a
 // per-axis affine map (see LatticeAccumulator), so any number of them costs 3 × 4 numbers.
+// paper §5.2: with Preserve Volume along an axis (what squash and stretch triggers), that axis
+// scales by s (interpolated from its Start to End Scale) and the other two by 1/√s.
 import { Vector3 } from 'three';
 import { z } from 'zod';
 import { CENTERS, rangedVec3, vec3, type Vec3 } from '../../schema-parts';
@@ -15,12 +17,18 @@ const params = z.object({
   scaleCenter: z.enum(CENTERS).default('center'),
   /** Object-space point used when scaleCenter is freeform. */
   scaleCenterPoint: vec3.default([0, 0, 0]),
+  preserveVolume: z.enum(['off', 'X', 'Y', 'Z']).default('off'),
 });
+
+/** The smallest factor a volume-preserving scale reaches: below it the mesh would invert. */
+export const MIN_VOLUME_FACTOR = 0.05;
 
 interface PreparedScale {
   center: Float64Array;
   start: Vec3;
   end: Vec3;
+  /** The axis whose scale the other two balance (0, 1, 2), or -1. */
+  volumeAxis: number;
 }
 
 const factors = new Float64Array(3);
@@ -36,16 +44,35 @@ export const scaleAction = defineAction({
     { key: 'endScale', label: 'End Scale', kind: 'vec3', unit: '×' },
     { key: 'scaleCenter', label: 'Scale Center', kind: 'select', options: CENTER_OPTIONS },
     { key: 'scaleCenterPoint', label: 'Center Point', kind: 'vec3', when: isFreeform('scaleCenter') },
+    {
+      key: 'preserveVolume',
+      label: 'Preserve Volume',
+      kind: 'select',
+      options: [
+        { value: 'off', label: 'Off' },
+        { value: 'X', label: 'Along X' },
+        { value: 'Y', label: 'Along Y' },
+        { value: 'Z', label: 'Along Z' },
+      ],
+    },
   ],
-  help: 'Scale clips on one object multiply: two clips of 2× make it 4× as large.',
+  help: 'Scale clips on one object multiply: two clips of 2× make it 4× as large. Preserve Volume scales the other two axes by 1/√ of the chosen one.',
   prepare(p, target): PreparedScale {
     const c = centerPoint(target.box, p.scaleCenter, p.scaleCenterPoint, new Vector3());
-    return { center: Float64Array.of(c.x, c.y, c.z), start: p.startScale, end: p.endScale };
+    const volumeAxis = p.preserveVolume === 'off' ? -1 : 'XYZ'.indexOf(p.preserveVolume);
+    return { center: Float64Array.of(c.x, c.y, c.z), start: p.startScale, end: p.endScale, volumeAxis };
   },
   apply(prepared, sample, frame) {
     const { start: s, end: e } = prepared;
     const progress = sample.progress;
-    for (let a = 0; a < 3; a++) factors[a] = s[a]! + (e[a]! - s[a]!) * progress;
+    const v = prepared.volumeAxis;
+    if (v < 0) {
+      for (let a = 0; a < 3; a++) factors[a] = s[a]! + (e[a]! - s[a]!) * progress;
+    } else {
+      const f = Math.max(MIN_VOLUME_FACTOR, s[v]! + (e[v]! - s[v]!) * progress);
+      const balance = 1 / Math.sqrt(f);
+      for (let a = 0; a < 3; a++) factors[a] = a === v ? f : balance;
+    }
     frame.lattice.scaleAbout(prepared.center, factors);
   },
 });

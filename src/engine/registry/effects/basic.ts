@@ -7,6 +7,6 @@ import { defineEffect, type CurveInput } from '../types';
 /** paper §5.2 Slow-in and slow-out: the preset curve with its end tangents set by the clip's Easing. */
 export const easedCurve = ({ points, clip }: CurveInput) => easedCurvePoints(points, clip.easing);
 
-export function basicEffect(type: string, label: string, description: string, icon: string) {
-  return defineEffect({ type, label, description, icon, action: type, params: z.object({}), fields: [], curve: easedCurve });
+export function basicEffect(type: string, label: string, description: string, icon: string, color: string) {
+  return defineEffect({ type, label, description, icon, color, action: type, params: z.object({}), fields: [], curve: easedCurve });
 }
