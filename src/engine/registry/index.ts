@@ -7,7 +7,9 @@ import { bendAction } from './actions/bend';
 import { motionPathAction } from './actions/motion-path';
 import { rotateAction } from './actions/rotate';
 import { scaleAction } from './actions/scale';
+import { anticipationEffect } from './effects/anticipation';
 import { bendEffect } from './effects/bend';
+import { followThroughEffect } from './effects/follow-through';
 import { motionPathEffect } from './effects/motion-path';
 import { rotateEffect } from './effects/rotate';
 import { scaleEffect } from './effects/scale';
@@ -29,6 +31,8 @@ export const EFFECTS = {
   rotate: rotateEffect,
   bend: bendEffect,
   squashStretch: squashStretchEffect,
+  followThrough: followThroughEffect,
+  anticipation: anticipationEffect,
 } as const;
 
 export type ActionType = keyof typeof ACTIONS;
@@ -43,9 +47,11 @@ export type ActionParams<A extends ActionType> = z.infer<(typeof ACTIONS)[A]['pa
 for (const [key, module] of Object.entries(ACTIONS)) {
   if (module.type !== key) throw new Error(`registry: action "${key}" is registered under another name than its type "${module.type}"`);
 }
-for (const [key, module] of Object.entries(EFFECTS)) {
+for (const [key, module] of Object.entries(EFFECTS) as [string, EffectModule][]) {
   if (module.type !== key) throw new Error(`registry: effect "${key}" is registered under another name than its type "${module.type}"`);
-  if (!(module.action in ACTIONS)) throw new Error(`registry: effect "${key}" drives an unregistered action "${module.action}"`);
+  for (const action of [module.action, ...(module.actions ?? [])]) {
+    if (!(action in ACTIONS)) throw new Error(`registry: effect "${key}" drives an unregistered action "${action}"`);
+  }
 }
 
 export const isActionType = (value: unknown): value is ActionType => typeof value === 'string' && Object.hasOwn(ACTIONS, value);
@@ -102,8 +108,14 @@ export function clipHelp(effect: Stylization, action: ActionType): string {
 /** Default parameters of a new clip: every parameter that has a default (a path is chosen when it is added). */
 export function defaultClipParams(effect: Stylization, action: ActionType = effectModule(effect).action as ActionType): Record<string, unknown> {
   const defaults: Record<string, unknown> = {};
-  for (const [key, field] of Object.entries(clipParamsSchema(effect, action).shape)) {
+  const schema = clipParamsSchema(effect, action);
+  for (const [key, field] of Object.entries(schema.shape)) {
     if (field instanceof z.ZodDefault) defaults[key] = field.parse(undefined);
+  }
+  // The Effect's own defaults, where they fit the schema (they are written for its preset Action).
+  for (const [key, value] of Object.entries(effectModule(effect).defaults ?? {})) {
+    const field = schema.shape[key] as z.ZodType | undefined;
+    if (field?.safeParse(value).success) defaults[key] = value;
   }
   return defaults;
 }

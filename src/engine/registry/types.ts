@@ -151,6 +151,13 @@ export interface EffectModule<Schema extends z.ZodObject = z.ZodObject> {
   readonly action: string;
   /** Parameters of its own, beside its Action's (none for the basic manipulations). */
   readonly params: Schema;
+  /** Defaults of a new clip that differ from the schemas' (e.g. anticipation bends backwards). */
+  readonly defaults?: Readonly<Record<string, unknown>>;
+  /**
+   * Actions the inspector offers to switch its cluster to (paper §5.2 anticipation: Bend, Scale
+   * or Rotate); the switch gives the track a graph of its own with that Action node.
+   */
+  readonly actions?: readonly string[];
   readonly fields: readonly FieldSpec[];
   /** paper §5.2: the preset's rule for its Animation curve (Slow-in and slow-out sets the end tangents). */
   curve(input: CurveInput): readonly CurvePoint[];

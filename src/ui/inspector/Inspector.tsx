@@ -34,7 +34,7 @@ function ClipInspector({ doc, location }: { doc: SceneDoc; location: ClipLocatio
           onCommit={(duration) => applyTiming(clip.id, { duration })}
         />
       </Section>
-      <StylizationSection stylization={track.stylization} cluster={cluster} clip={clip} paths={doc.paths} />
+      <StylizationSection track={track} cluster={cluster} clip={clip} paths={doc.paths} />
     </>
   );
 }

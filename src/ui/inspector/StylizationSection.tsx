@@ -1,9 +1,11 @@
 // paper §4.2: the parameters of the selected clip's stylization, as its cluster's Action and
 // Effect modules declare them (registry/types.ts FieldSpec). Nothing here knows a stylization.
 import type { ResolvedCluster } from '../../engine/cluster';
-import { actionModule, clipFields, clipHelp, clipParamsSchema, effectModule } from '../../engine/registry';
+import { actionModule, clipFields, clipHelp, clipParamsSchema, effectModule, type ActionType } from '../../engine/registry';
 import type { FieldSpec } from '../../engine/registry/types';
-import type { Clip, MotionPath, Stylization, Vec3 } from '../../engine/schema';
+import type { Clip, MotionPath, Track, Vec3 } from '../../engine/schema';
+import { setTrackAction } from '../../store/action-edits';
+import { useScene } from '../../store/scene-store';
 import { paramRange } from '../fields/ranges';
 import { applyParams, patchParams } from './clip-edits';
 import { CheckboxField, Section, SelectField, SliderField, Vec3Field } from './ParamFields';
@@ -48,7 +50,15 @@ function ParamField({ field, clip, schema, paths }: FieldProps) {
   }
 }
 
-export function StylizationSection({ stylization, cluster, clip, paths }: { stylization: Stylization; cluster: ResolvedCluster; clip: Clip; paths: readonly MotionPath[] }) {
+interface SectionProps {
+  track: Track;
+  cluster: ResolvedCluster;
+  clip: Clip;
+  paths: readonly MotionPath[];
+}
+
+export function StylizationSection({ track, cluster, clip, paths }: SectionProps) {
+  const stylization = track.stylization;
   const effect = effectModule(stylization);
   const action = actionModule(cluster.action);
   const schema = clipParamsSchema(stylization, cluster.action);
@@ -56,6 +66,15 @@ export function StylizationSection({ stylization, cluster, clip, paths }: { styl
   const help = clipHelp(stylization, cluster.action);
   return (
     <Section title={`${title} parameters`}>
+      {effect.actions && (
+        // paper §5.2, Figure 8d: the Effect's Action node can be switched; the clips keep their timing.
+        <SelectField
+          label="Action"
+          value={cluster.action}
+          options={effect.actions.map((type) => ({ value: type, label: actionModule(type as ActionType).label }))}
+          onChange={(type) => useScene.getState().apply((doc) => setTrackAction(doc, track.id, type as ActionType))}
+        />
+      )}
       {clipFields(stylization, cluster.action)
         .filter((field) => !field.when || field.when(clip.params))
         .map((field) => (

@@ -13,9 +13,10 @@
 // so a centre between lattice planes (Center, or a freeform point) would drift with the bend; the
 // writer subtracts the lattice's displacement at the centre (a translation, which the lattice
 // reproduces exactly) so the Bend Center stays pinned.
-import { Vector3 } from 'three';
+import { Quaternion, Vector3 } from 'three';
 import { z } from 'zod';
-import { bernstein, boxSize, LATTICE_POINTS, restCoordinate, type LatticeBox } from '../../ffd';
+import { boxSize as boxSizeOf, LATTICE_POINTS, restCoordinate, type LatticeBox } from '../../ffd';
+import { latticeWeights, longestAxisFrom, MotionBendWriter } from './motion-bend';
 import type { LatticeWriter } from '../../lattice-accumulator';
 import { AXES, CENTERS, vec3, type Axis, type Center, type Vec3 } from '../../schema-parts';
 import { axisVector, centerPoint } from '../geometry';
@@ -28,7 +29,22 @@ export const bendParams = z.object({
   bendDirection: z.enum([...AXES, 'freeform']).default('+X'),
   bendDirectionVector: vec3.default([1, 0, 0]),
   bendFactor: z.number().min(-10).max(10).default(0.5),
+  /** paper §5.2 follow through: the amount also grows with the object's speed (0 at rest). */
+  bySpeed: z.boolean().default(false),
+  /** Bend away from the motion (against the velocity) instead of along Bend Direction. */
+  againstMotion: z.boolean().default(false),
 });
+
+/**
+ * Follow through's speed normalisation: n = speed / object size (sizes per second), and the
+ * amount is n / (1 + n): 0 at rest, ½ at one object length per second, approaching 1 (the full
+ * Bend Factor) however fast, so a factor means the same on a small and a large object and a fast
+ * object never explodes.
+ */
+export const speedAmount = (speed: number, size: number) => {
+  const n = speed / Math.max(size, 1e-9);
+  return n / (1 + n);
+};
 
 export const BEND_FIELDS = [
   { key: 'bendCenter', label: 'Bend Center', kind: 'select', options: CENTER_OPTIONS },
@@ -186,18 +202,15 @@ export function prepareBendWriter(box: LatticeBox, g: BendGeometry): BendWriter 
   return new BendWriter(length, d, (g.factor * Math.PI) / 2 / reach, points, latticeWeights(box, c));
 }
 
-/** The 64 lattice weights of a point (clamped into the box), so Σ wₚ dₚ is its displacement. */
-function latticeWeights(box: LatticeBox, point: Vector3): Float64Array {
-  const per = [0, 1, 2].map((a) => {
-    const b = new Float64Array(4);
-    const s = (point.getComponent(a) - box.min[a]!) / boxSize(box, a);
-    bernstein(Math.min(1, Math.max(0, s)), b, new Float64Array(4));
-    return b;
-  });
-  const weights = new Float64Array(LATTICE_POINTS);
-  for (let p = 0; p < LATTICE_POINTS; p++) weights[p] = per[0]![p % 4]! * per[1]![Math.floor(p / 4) % 4]! * per[2]![Math.floor(p / 16)]!;
-  return weights;
+interface PreparedBend {
+  writer: BendWriter | MotionBendWriter | null;
+  bySpeed: boolean;
+  /** The object's size along its longest box axis, in model units. */
+  size: number;
 }
+
+const spin = new Quaternion();
+const velocity = new Vector3();
 
 export const bendAction = defineAction({
   type: 'bend',
@@ -207,19 +220,41 @@ export const bendAction = defineAction({
   params: bendParams,
   fields: BEND_FIELDS,
   help: 'Bend Factor 1 turns the far end of the object by 90°; negative factors bend the other way.',
-  prepare(p, target) {
-    return prepareBendWriter(target.box, {
+  prepare(p, target): PreparedBend {
+    const box = target.box;
+    const size = Math.max(boxSizeOf(box, 0), boxSizeOf(box, 1), boxSizeOf(box, 2));
+    if (p.againstMotion) {
+      const c = centerPoint(box, p.bendCenter, p.bendCenterPoint, new Vector3());
+      const { axis, reach } = longestAxisFrom(box, c);
+      const writer = reach > 1e-9 ? new MotionBendWriter(axis, (p.bendFactor * Math.PI) / 2 / reach, c, box, latticeWeights(box, c)) : null;
+      return { writer, bySpeed: p.bySpeed, size };
+    }
+    const writer = prepareBendWriter(box, {
       center: p.bendCenter,
       centerPoint: p.bendCenterPoint,
       direction: p.bendDirection,
       directionVector: p.bendDirectionVector,
       factor: p.bendFactor,
     });
+    return { writer, bySpeed: p.bySpeed, size };
   },
-  apply(writer, sample, frame) {
+  apply(prepared, sample, frame) {
+    const writer = prepared.writer;
     if (!writer) return;
     // paper §5.1.3: the bend grows with progress, from rest to the full Bend Factor.
-    writer.amount = sample.progress;
+    let amount = sample.progress;
+    if (prepared.bySpeed || writer instanceof MotionBendWriter) {
+      const v = frame.motion.velocity;
+      if (prepared.bySpeed) amount *= speedAmount(v.length(), prepared.size * Math.max(frame.baseScale.x, frame.baseScale.y, frame.baseScale.z));
+      if (writer instanceof MotionBendWriter) {
+        // Against the velocity, in the object's own frame: world = align · base · spin.
+        spin.copy(frame.align).multiply(frame.baseQuaternion).multiply(frame.spin).invert();
+        velocity.copy(v).applyQuaternion(spin).divide(frame.baseScale);
+        if (!writer.aim(-velocity.x, -velocity.y, -velocity.z)) return;
+      }
+    }
+    if (amount === 0) return;
+    writer.amount = amount;
     frame.lattice.addWriter(writer);
   },
 });

@@ -1,0 +1,132 @@
+// Follow through and anticipation (paper §4.2.3, §5.2, Figures 3b, 3e, 8d).
+import { describe, expect, it } from 'vitest';
+import { clipCurve, evaluate } from '../../src/engine/evaluate';
+import { deformVertex, type LatticeBox } from '../../src/engine/ffd';
+import { speedAmount } from '../../src/engine/registry/actions/bend';
+import { trackCluster } from '../../src/engine/cluster';
+import { defaultClipParams } from '../../src/engine/registry';
+import { setTrackAction } from '../../src/store/action-edits';
+import { addClip } from '../../src/store/edits';
+import type { SceneDoc } from '../../src/engine/schema';
+import catalog from '../../src/engine/model-catalog.json';
+import { linearClip, object, rawScene, restore, track, type Raw } from './helpers/scene';
+
+type V3 = [number, number, number];
+const duck = catalog.duck as unknown as LatticeBox;
+const top: V3 = [0, duck.max[1], 0];
+
+/** Where the duck's top centre is drawn, relative to where it rests, in model space. */
+function topShift(doc: SceneDoc, t: number, id = 'duck'): V3 {
+  const out: V3 = [0, 0, 0];
+  deformVertex(duck, evaluate(doc, t).find((p) => p.objectId === id)!.lattice, ...top, out, 0);
+  return [out[0] - top[0], out[1] - top[1], out[2] - top[2]];
+}
+
+/** A duck moving along +X over `length` units in 2 s (Easing None), with a follow through clip over it. */
+function following(length: number, follow: Raw = {}, duckExtra: Raw = {}): SceneDoc {
+  return restore(rawScene({
+    objects: [object('duck', 'duck', duckExtra)],
+    paths: [{ id: 'p', name: 'p', points: [[0, 0, 0], [length, 0, 0]], smoothness: 0 }],
+    tracks: [
+      track('m', 'motionPath', 'duck', [linearClip('m1', 0, 2, { pathId: 'p' })]),
+      track('f', 'followThrough', 'duck', [linearClip('f1', 0, 2, follow)]),
+    ],
+  }));
+}
+
+describe('follow through (paper §5.2: Bend Deformation scaled by the object’s speed)', () => {
+  it('is zero when the object is stationary', () => {
+    const still = restore(rawScene({ objects: [object('duck')], tracks: [track('f', 'followThrough', 'duck', [linearClip('f1', 0, 2, {})])] }));
+    expect(evaluate(still, 1)[0]!.lattice.every((x) => x === 0)).toBe(true);
+  });
+
+  it('bends the top against the motion, and more the faster it goes', () => {
+    const slow = topShift(following(1), 1), fast = topShift(following(6), 1);
+    expect(slow[0]).toBeLessThan(0); // moving +X, the top trails towards −X
+    expect(fast[0]).toBeLessThan(slow[0]);
+    expect(Math.abs(fast[2])).toBeLessThan(1e-6);
+  });
+
+  it('follows the velocity’s direction: moving along −Z, the top trails towards +Z', () => {
+    const doc = restore(rawScene({
+      objects: [object('duck')],
+      paths: [{ id: 'p', name: 'p', points: [[0, 0, 0], [0, 0, -3]], smoothness: 0 }],
+      tracks: [track('m', 'motionPath', 'duck', [linearClip('m1', 0, 2, { pathId: 'p' })]), track('f', 'followThrough', 'duck', [linearClip('f1', 0, 2, {})])],
+    }));
+    const shift = topShift(doc, 1);
+    expect(shift[2]).toBeGreaterThan(0.01);
+    expect(Math.abs(shift[0])).toBeLessThan(1e-6);
+  });
+
+  it('normalises speed by the object’s size: a duck twice as large, twice as fast, bends by the same angle', () => {
+    const small = topShift(following(2), 1);
+    const large = topShift(following(4, {}, { scale: [2, 2, 2] }), 1);
+    // Model-space shifts: the same shape.
+    expect(large[0]).toBeCloseTo(small[0], 6);
+    expect(speedAmount(2, 1)).toBeCloseTo(speedAmount(4, 2), 12);
+  });
+
+  it('stays bounded however fast the object goes (never more than the full Bend Factor)', () => {
+    expect(speedAmount(0, 1)).toBe(0);
+    expect(speedAmount(1, 1)).toBeCloseTo(0.5, 12);
+    expect(speedAmount(1e6, 1)).toBeLessThan(1);
+    const shift = topShift(following(1e4, { bendFactor: 1 }), 1);
+    expect(shift.every(Number.isFinite)).toBe(true);
+    expect(Math.hypot(...shift)).toBeLessThan(duck.max[1] - duck.min[1]);
+  });
+
+  it('fades in and out with its clip, so the object rests after it', () => {
+    const doc = following(3);
+    expect(topShift(doc, 1)[0]).toBeLessThan(-0.01);
+    expect(topShift(doc, 2)).toEqual([0, 0, 0].map(() => expect.closeTo(0, 9)));
+  });
+});
+
+describe('anticipation (paper §4.2.3, Figure 3e: pull back, hold, release)', () => {
+  const doc = restore(rawScene({ objects: [object('duck')], tracks: [track('a', 'anticipation', 'duck', [linearClip('a1', 1, 1, defaultClipParams('anticipation'))])] }));
+
+  it('bends backwards by default, holds, and releases at the end of the clip', () => {
+    expect(topShift(doc, 0.99)).toEqual([0, 0, 0]);
+    expect(topShift(doc, 1.4)[0]).toBeLessThan(0);
+    const held = topShift(doc, 1.75)[0];
+    expect(held).toBeLessThan(topShift(doc, 1.4)[0]);
+    expect(topShift(doc, 1.85)[0]).toBeCloseTo(held, 9);
+    expect(topShift(doc, 2)[0]).toBeCloseTo(0, 9);
+    expect(topShift(doc, 3)[0]).toBeCloseTo(0, 9);
+  });
+
+  it('switching its Action to Scale or Rotate keeps the clips and their timing (Figure 8d)', () => {
+    const scaled = setTrackAction(doc, 'a', 'scale');
+    const t = scaled.tracks[0]!;
+    expect(trackCluster(scaled, t).action).toBe('scale');
+    expect([t.clips[0]!.start, t.clips[0]!.duration, t.clips[0]!.id]).toEqual([1, 1, 'a1']);
+    expect(t.clips[0]!.params).toMatchObject({ endScale: [1.25, 1.25, 1.25] });
+    expect(topShift(scaled, 1.8)[1]).toBeGreaterThan(0.05); // swells
+    expect(topShift(scaled, 2)[1]).toBeCloseTo(0, 9); // and lets go
+
+    const turned = setTrackAction(scaled, 'a', 'rotate');
+    expect(trackCluster(turned, turned.tracks[0]!).action).toBe('rotate');
+    expect(turned.graphs).toHaveLength(1); // the track's own graph, its Action node changed
+    const q = evaluate(turned, 1.8)[0]!.quaternion;
+    expect((2 * Math.atan2(q.y, q.w) * 180) / Math.PI).toBeCloseTo(-30, 4);
+
+    const back = setTrackAction(turned, 'a', 'bend');
+    expect(back.tracks[0]!.graphId).toBeNull();
+    expect(back.graphs).toHaveLength(0);
+    expect(back.tracks[0]!.clips[0]!.params).toEqual(defaultClipParams('anticipation'));
+  });
+
+  it('a switched track survives saving and opening again', () => {
+    const scaled = setTrackAction(doc, 'a', 'scale');
+    const reopened = restore(JSON.parse(JSON.stringify(scaled)));
+    expect(reopened).toEqual(scaled);
+  });
+
+  it('a new anticipation clip from the library bends backwards', () => {
+    const { doc: added, clipId } = addClip(restore(rawScene({ objects: [object('duck')] })), { target: { kind: 'object', id: 'duck' }, stylization: 'anticipation', start: 0 });
+    const clip = added.tracks[0]!.clips.find((c) => c.id === clipId)!;
+    expect(clip.params).toMatchObject({ bendDirection: '-X', bendCenter: 'bottomCenter' });
+    const curve = clipCurve(added, added.tracks[0]!, clip);
+    expect(curve.at(-1)!.value).toBe(0);
+  });
+});
