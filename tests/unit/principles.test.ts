@@ -130,3 +130,65 @@ describe('anticipation (paper §4.2.3, Figure 3e: pull back, hold, release)', ()
     expect(curve.at(-1)!.value).toBe(0);
   });
 });
+
+describe('arc (paper §5.1.3 Arc Deformation, Figure 4b: anchors along the Align Axis onto the path)', () => {
+  const fish = catalog.fish as unknown as LatticeBox;
+  const radius = 2;
+  const circle = { id: 'c', name: 'c', points: Array.from({ length: 24 }, (_, i) => [radius * Math.cos((i / 24) * 2 * Math.PI), 0, radius * Math.sin((i / 24) * 2 * Math.PI)]), smoothness: 1, closed: true };
+  const make = (withArc: boolean) => restore(rawScene({
+    objects: [object('fish', 'fish', { scale: [2, 2, 2] })],
+    paths: [circle],
+    tracks: [
+      track('m', 'motionPath', 'fish', [linearClip('m1', 0, 4, { pathId: 'c', rotateToPath: true, alignAxis: '+X' })]),
+      ...(withArc ? [track('a', 'arc', 'fish', [linearClip('a1', 0, 4, {})])] : []),
+    ],
+  }));
+
+  /** How far the fish's centre line (head to tail) sits from the circle, in world units. */
+  function offPath(doc: SceneDoc, t: number): number {
+    const pose = evaluate(doc, t)[0]!;
+    const cy = (fish.min[1] + fish.max[1]) / 2, cz = (fish.min[2] + fish.max[2]) / 2;
+    let worst = 0;
+    for (const f of [0, 0.25, 0.5, 0.75, 1]) {
+      const x = fish.min[0] + f * (fish.max[0] - fish.min[0]);
+      const out: V3 = [0, 0, 0];
+      deformVertex(fish, pose.lattice, x, cy, cz, out, 0);
+      const w = new (pose.position.constructor as new (x: number, y: number, z: number) => typeof pose.position)(...out).multiply(pose.scale).applyQuaternion(pose.quaternion).add(pose.position);
+      worst = Math.max(worst, Math.abs(Math.hypot(w.x, w.z) - radius));
+    }
+    return worst;
+  }
+
+  it('puts the anchors (the centres of the lattice slices across the Align Axis) on the path', () => {
+    const doc = make(true);
+    for (const t of [1, 1.7, 2.5]) {
+      const pose = evaluate(doc, t)[0]!;
+      for (let slice = 0; slice < 4; slice++) {
+        const centre = [0, 0, 0];
+        for (let p = slice; p < 64; p += 4) {
+          for (let a = 0; a < 3; a++) {
+            const rest = fish.min[a]! + ((a === 0 ? p % 4 : a === 1 ? Math.floor(p / 4) % 4 : Math.floor(p / 16)) / 3) * (fish.max[a]! - fish.min[a]!);
+            centre[a]! += (rest + pose.lattice[3 * p + a]!) / 16;
+          }
+        }
+        const w = pose.position.clone().set(centre[0]!, centre[1]!, centre[2]!).multiply(pose.scale).applyQuaternion(pose.quaternion).add(pose.position);
+        expect(Math.abs(Math.hypot(w.x, w.z) - radius), `slice ${slice} at ${t}`).toBeLessThan(0.01);
+      }
+    }
+  });
+
+  it('lays the fish along the circle: its centre line keeps far closer to the path than a rigid fish', () => {
+    for (const t of [1, 1.7, 2.5]) {
+      const rigid = offPath(make(false), t);
+      expect(rigid).toBeGreaterThan(0.05);
+      expect(offPath(make(true), t)).toBeLessThan(rigid / 2);
+    }
+  });
+
+  it('does nothing without a motion path over it, and the object keeps its shape after the clip', () => {
+    const alone = restore(rawScene({ objects: [object('fish', 'fish')], tracks: [track('a', 'arc', 'fish', [linearClip('a1', 0, 1, {})])] }));
+    expect(evaluate(alone, 0.5)[0]!.lattice.every((x) => x === 0)).toBe(true);
+    const doc = make(true);
+    expect(evaluate(doc, 4)[0]!.lattice.every((x) => Math.abs(x) < 1e-9)).toBe(true);
+  });
+});

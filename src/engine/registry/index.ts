@@ -3,11 +3,13 @@
 // Action node, one to ACTIONS). The document's enums, restore's validation, the library, the
 // inspector's fields and the evaluation phases are all read from here.
 import { z } from 'zod';
+import { arcAction } from './actions/arc';
 import { bendAction } from './actions/bend';
 import { motionPathAction } from './actions/motion-path';
 import { rotateAction } from './actions/rotate';
 import { scaleAction } from './actions/scale';
 import { anticipationEffect } from './effects/anticipation';
+import { arcEffect } from './effects/arc';
 import { bendEffect } from './effects/bend';
 import { followThroughEffect } from './effects/follow-through';
 import { motionPathEffect } from './effects/motion-path';
@@ -22,6 +24,7 @@ export const ACTIONS = {
   rotate: rotateAction,
   scale: scaleAction,
   bend: bendAction,
+  arc: arcAction,
 } as const;
 
 /** paper §4.2: the preset library, in the order the library shows it. */
@@ -32,6 +35,7 @@ export const EFFECTS = {
   bend: bendEffect,
   squashStretch: squashStretchEffect,
   followThrough: followThroughEffect,
+  arc: arcEffect,
   anticipation: anticipationEffect,
 } as const;
 

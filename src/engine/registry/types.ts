@@ -174,6 +174,8 @@ export interface EffectModule<Schema extends z.ZodObject = z.ZodObject> {
   rewriteCurves?(mine: readonly CurveSite[], all: readonly CurveSite[]): void;
   /** Shown under its fields in the inspector. */
   readonly help?: string;
+  /** Its clips do nothing without a motion path clip of the same target over them (arc, staging). */
+  readonly needsMotionPath?: boolean;
 }
 
 /**

@@ -8,6 +8,7 @@ import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';
 import { trackCluster } from '../../engine/cluster';
 import { clipCurve } from '../../engine/evaluate';
+import { clipInactiveReason } from '../../engine/requirements';
 import { applyTiming } from './clip-edits';
 import { CommonSection } from './CommonSection';
 import { ObjectSection } from './ObjectSection';
@@ -18,11 +19,13 @@ import { StylizationSection } from './StylizationSection';
 function ClipInspector({ doc, location }: { doc: SceneDoc; location: ClipLocation }) {
   const { track, clip } = location;
   const cluster = trackCluster(doc, track);
+  const inactive = clipInactiveReason(doc, track, clip);
   return (
     <>
       <h2 className="inspector-heading">
         {presetInfo(track.stylization).label} — {targetName(doc, track.target)}
       </h2>
+      {inactive && <p className="inactive-note" role="note">Inactive: {inactive}</p>}
       <CommonSection clip={clip} cluster={cluster} curve={clipCurve(doc, track, clip)} />
       <Section title="Timing">
         <NumberField label="Start" unit="s" value={clip.start} range={START_RANGE} onCommit={(start) => applyTiming(clip.id, { start })} />

@@ -4,6 +4,7 @@
 import { memo, useRef, useState, type PointerEvent as ReactPointerEvent } from 'react';
 import { presetInfo } from '../../engine/presets';
 import { effectModule } from '../../engine/registry';
+import { clipInactiveReason } from '../../engine/requirements';
 import type { Clip, Track } from '../../engine/schema';
 import { moveClips, trimClip } from '../../store/edits';
 import { usePlayback } from '../../store/playback';
@@ -99,6 +100,8 @@ export const ClipView = memo(function ClipView({ track, clip, zoom, selected }: 
   };
 
   const label = clipLabel(track, clip);
+  // A clip that cannot act (an arc with no motion path under it) is drawn faded, and says why.
+  const inactive = useScene((state) => clipInactiveReason(state.doc, track, clip));
   return (
     <>
       <div
@@ -107,9 +110,9 @@ export const ClipView = memo(function ClipView({ track, clip, zoom, selected }: 
         aria-label={label}
         aria-pressed={selected}
         data-clip-id={clip.id}
-        className={`clip clip-${track.stylization}${selected ? ' selected' : ''}${track.muted ? ' muted' : ''}`}
+        className={`clip clip-${track.stylization}${selected ? ' selected' : ''}${track.muted ? ' muted' : ''}${inactive ? ' inactive' : ''}`}
         style={{ left: clip.start * zoom, width: Math.max(2, clip.duration * zoom), background: effectModule(track.stylization).color }}
-        title={`${label} · ${clip.start.toFixed(2)}–${(clip.start + clip.duration).toFixed(2)} s`}
+        title={`${label} · ${clip.start.toFixed(2)}–${(clip.start + clip.duration).toFixed(2)} s${inactive ? ` · inactive: ${inactive}` : ''}`}
         onPointerDown={onPointerDown}
         onPointerMove={onPointerMove}
         onPointerUp={() => finish(true)}
