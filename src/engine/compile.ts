@@ -96,7 +96,7 @@ export function compileScene(doc: SceneDoc): CompiledScene {
         reverse: clip.direction === 'reverse',
         // Phase 0: the Effect's curve rule (a Custom Effect node uses the curve as drawn, §5.3).
         curve: packCurve(cluster.custom ? cluster.curve : effect.curve({ points: cluster.curve, clip })),
-        prepared: Array.from(targets, (o) => action.prepare(clip.params, { box: objects[o]!.box, path })),
+        prepared: Array.from(targets, (o) => action.prepare(clip.params, { box: objects[o]!.box, rotation: objects[o]!.baseQuaternion, path })),
       }));
     tracks.push({ action, targets, clips, cursor: { index: 0 } });
   }

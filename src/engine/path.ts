@@ -1,60 +1,284 @@
 // paper §4.1: a motion path is a 3D spline through the user's vertices whose Smoothness controls
-// the curvature between two vertices (0 makes straight segments). three's CatmullRomCurve3 does
-// the spline: its tension scales the vertex tangents, so tension 0 gives straight segments and
-// 0.5 the classic Catmull–Rom. The path is baked once per document into samples evenly spaced by
-// arc length, so per-frame sampling is a table lookup that allocates nothing.
-import { CatmullRomCurve3, Vector3 } from 'three';
+// the curvature between two vertices (0 makes straight segments). The spline is three's
+// centripetal CatmullRomCurve3 (no overshoot on unevenly spaced vertices); Smoothness blends each
+// segment between its chord (0) and the spline (1), so 0 is exactly straight.
+//
+// A path is baked once per path object into samples: every segment sampled on its own (so every
+// vertex is a sample, reached exactly), as densely as its length asks within a memory bound, with
+// the distance along the path at each sample. Progress maps to distance (arc length), and a binary
+// search finds the sample: allocation-free. Each sample carries a rotation-minimising frame
+// (double reflection, Wang et al. 2008), so an object turned to the path never flips or rolls.
+import { CatmullRomCurve3, Matrix4, Quaternion, Vector3 } from 'three';
 import type { MotionPath } from './schema';
 
-export const PATH_SAMPLES = 512;
+/** Sample spacing a smooth segment aims for, in scene units. */
+export const SAMPLE_SPACING = 0.02;
+/** Samples per smooth segment: at least, and at most. */
+const MIN_SEGMENT_SAMPLES = 4;
+const MAX_SEGMENT_SAMPLES = 256;
+/** Memory bound of one baked path: 40 bytes a sample, so 1.3 MB at most. */
+export const MAX_PATH_SAMPLES = 32_768;
 
 export interface BakedPath {
-  /** PATH_SAMPLES points evenly spaced by arc length, xyz each. */
+  /** Number of samples (a vertex between two segments is two samples at one place). */
+  count: number;
+  /** xyz per sample. */
   points: Float32Array;
-  /** Unit tangents at the same samples. */
+  /** Unit tangent per sample (each segment's own at its ends: corners stay sharp). */
   tangents: Float32Array;
+  /** Unit normal per sample: the rotation-minimising frame's, perpendicular to the tangent. */
+  normals: Float32Array;
+  /** Distance along the path at each sample, non-decreasing, from 0 to `length`. */
+  distances: Float64Array;
+  /** Sample index of each vertex (its first, for a vertex between two segments). */
+  vertexSamples: Int32Array;
   length: number;
+  closed: boolean;
+}
+
+const EPSILON = 1e-4;
+
+/** The curve a path draws: three's centripetal Catmull-Rom, blended towards each chord by Smoothness. */
+export class PathCurve {
+  readonly spline: CatmullRomCurve3;
+  readonly vertices: Vector3[];
+  readonly segments: number;
+  readonly smoothness: number;
+  constructor(path: Pick<MotionPath, 'points' | 'closed' | 'smoothness'>) {
+    this.vertices = path.points.map(([x, y, z]) => new Vector3(x, y, z));
+    this.spline = new CatmullRomCurve3(this.vertices, path.closed, 'centripetal');
+    this.segments = path.closed ? this.vertices.length : this.vertices.length - 1;
+    this.smoothness = path.smoothness;
+  }
+
+  /** The point at `s` ∈ [0, 1] of segment `i`. */
+  point(i: number, s: number, out: Vector3): Vector3 {
+    const n = this.vertices.length;
+    const a = this.vertices[i % n]!, b = this.vertices[(i + 1) % n]!;
+    if (s <= 0) return out.copy(a);
+    if (s >= 1) return out.copy(b);
+    const k = this.smoothness;
+    if (k === 0) return out.copy(a).lerp(b, s);
+    this.spline.getPoint((i + s) / this.segments, out);
+    return out.multiplyScalar(k).addScaledVector(a, (1 - k) * (1 - s)).addScaledVector(b, (1 - k) * s);
+  }
+}
+
+const scratchA = new Vector3();
+const scratchB = new Vector3();
+
+function segmentTangent(curve: PathCurve, i: number, s: number, out: Vector3): Vector3 {
+  const s0 = Math.max(0, s - EPSILON), s1 = Math.min(1, s + EPSILON);
+  curve.point(i, s1, out).sub(curve.point(i, s0, scratchA));
+  if (out.lengthSq() < 1e-20) {
+    // A segment of zero length (two vertices at one place): its chord, or nothing.
+    const n = curve.vertices.length;
+    out.copy(curve.vertices[(i + 1) % n]!).sub(curve.vertices[i % n]!);
+  }
+  return out.lengthSq() < 1e-20 ? out.set(0, 0, 0) : out.normalize();
+}
+
+/** A unit vector perpendicular to `tangent`, as close to world up (+Y) as possible. */
+export function referenceNormal(tangent: Vector3, out: Vector3): Vector3 {
+  out.set(0, 1, 0).addScaledVector(tangent, -tangent.y);
+  if (out.lengthSq() < 1e-6) out.set(0, 0, -1).addScaledVector(tangent, tangent.z);
+  return out.normalize();
+}
+
+/** How many samples each segment gets: by its length, within the path's memory bound. */
+function segmentSampleCounts(curve: PathCurve): Int32Array {
+  const counts = new Int32Array(curve.segments);
+  const n = curve.vertices.length;
+  let total = 0;
+  for (let i = 0; i < curve.segments; i++) {
+    if (curve.smoothness === 0) counts[i] = 1;
+    else {
+      const chord = curve.vertices[i]!.distanceTo(curve.vertices[(i + 1) % n]!);
+      counts[i] = Math.min(MAX_SEGMENT_SAMPLES, MIN_SEGMENT_SAMPLES + Math.ceil(chord / SAMPLE_SPACING));
+    }
+    total += counts[i]! + 1;
+  }
+  if (total > MAX_PATH_SAMPLES) {
+    const scale = (MAX_PATH_SAMPLES - curve.segments) / (total - curve.segments);
+    for (let i = 0; i < curve.segments; i++) counts[i] = Math.max(1, Math.floor(counts[i]! * scale));
+  }
+  return counts;
 }
 
 export function bakePath(path: MotionPath): BakedPath {
-  const curve = new CatmullRomCurve3(
-    path.points.map(([x, y, z]) => new Vector3(x, y, z)),
-    path.closed,
-    'catmullrom',
-    0.5 * path.smoothness,
-  );
-  // Enough divisions for an accurate arc length, capped so a hostile 2000-point path stays cheap.
-  curve.arcLengthDivisions = Math.min(20_000, Math.max(200, path.points.length * 40));
-  const points = new Float32Array(PATH_SAMPLES * 3);
-  const tangents = new Float32Array(PATH_SAMPLES * 3);
-  const point = new Vector3();
-  for (let i = 0; i < PATH_SAMPLES; i++) {
-    curve.getPointAt(i / (PATH_SAMPLES - 1), point);
-    point.toArray(points, i * 3);
+  const curve = new PathCurve(path);
+  const counts = segmentSampleCounts(curve);
+  let count = 0;
+  for (let i = 0; i < counts.length; i++) count += counts[i]! + 1;
+  const points = new Float32Array(count * 3);
+  const tangents = new Float32Array(count * 3);
+  const normals = new Float32Array(count * 3);
+  const distances = new Float64Array(count);
+  const vertexSamples = new Int32Array(path.points.length);
+  const point = new Vector3(), previous = new Vector3(), tangent = new Vector3();
+  let j = 0, distance = 0;
+  for (let i = 0; i < curve.segments; i++) {
+    const k = counts[i]!;
+    if (i < vertexSamples.length) vertexSamples[i] = j;
+    for (let m = 0; m <= k; m++, j++) {
+      const s = m / k;
+      curve.point(i, s, point);
+      if (j > 0) distance += point.distanceTo(previous);
+      previous.copy(point);
+      point.toArray(points, j * 3);
+      segmentTangent(curve, i, s, tangent).toArray(tangents, j * 3);
+      distances[j] = distance;
+    }
   }
-  // Tangents by central differences of the samples: robust at straight-segment corners, where
-  // the spline's own derivative vanishes when Smoothness is 0.
-  const tangent = new Vector3();
-  for (let i = 0; i < PATH_SAMPLES; i++) {
-    const a = path.closed ? (i - 1 + PATH_SAMPLES) % PATH_SAMPLES : Math.max(0, i - 1);
-    const b = path.closed ? (i + 1) % PATH_SAMPLES : Math.min(PATH_SAMPLES - 1, i + 1);
-    tangent.fromArray(points, b * 3).sub(point.fromArray(points, a * 3));
-    if (tangent.lengthSq() === 0) tangent.set(1, 0, 0);
-    tangent.normalize().toArray(tangents, i * 3);
+  if (!path.closed) vertexSamples[path.points.length - 1] = count - 1;
+  fillZeroTangents(tangents, count);
+  transportFrames(points, tangents, normals, distances, count, path.closed);
+  return { count, points, tangents, normals, distances, vertexSamples, length: distance, closed: path.closed };
+}
+
+/** Samples of zero-length segments borrow a neighbour's tangent (+X on a path of one point). */
+function fillZeroTangents(tangents: Float32Array, count: number): void {
+  let last = -1;
+  for (let j = 0; j < count; j++) {
+    const zero = tangents[3 * j] === 0 && tangents[3 * j + 1] === 0 && tangents[3 * j + 2] === 0;
+    if (!zero) last = j;
+    else if (last >= 0) tangents.copyWithin(3 * j, 3 * last, 3 * last + 3);
   }
-  return { points, tangents, length: curve.getLength() };
+  const first = Array.from({ length: count }, (_, j) => j).find((j) => tangents[3 * j] !== 0 || tangents[3 * j + 1] !== 0 || tangents[3 * j + 2] !== 0);
+  for (let j = 0; j < count; j++) {
+    if (tangents[3 * j] !== 0 || tangents[3 * j + 1] !== 0 || tangents[3 * j + 2] !== 0) break;
+    if (first === undefined) tangents[3 * j] = 1;
+    else tangents.copyWithin(3 * j, 3 * first, 3 * first + 3);
+  }
+}
+
+/**
+ * Rotation-minimising frames by double reflection (Wang, Jüttler, Zheng, Liu 2008), starting from
+ * the normal nearest world up. On a closed path the twist left after one round is spread evenly
+ * along its length, so the frame meets itself.
+ */
+function transportFrames(points: Float32Array, tangents: Float32Array, normals: Float32Array, distances: Float64Array, count: number, closed: boolean): void {
+  const x0 = new Vector3(), x1 = new Vector3(), t0 = new Vector3(), t1 = new Vector3(), r = new Vector3();
+  const v = new Vector3(), tl = new Vector3(), turn = new Quaternion();
+  referenceNormal(t0.fromArray(tangents, 0), r).toArray(normals, 0);
+  for (let j = 1; j < count; j++) {
+    x0.fromArray(points, 3 * (j - 1));
+    x1.fromArray(points, 3 * j);
+    t0.fromArray(tangents, 3 * (j - 1));
+    t1.fromArray(tangents, 3 * j);
+    transport(x0, x1, t0, t1, r, v, tl, turn);
+    r.toArray(normals, 3 * j);
+  }
+  if (!closed || count < 2) return;
+  // The frame after a round, carried across the closing vertex onto the first sample's tangent.
+  t0.fromArray(tangents, 3 * (count - 1));
+  t1.fromArray(tangents, 0);
+  r.applyQuaternion(turn.setFromUnitVectors(t0, t1));
+  const start = x0.fromArray(normals, 0);
+  const twist = Math.atan2(v.crossVectors(r, start).dot(t1), r.dot(start));
+  const length = distances[count - 1]!;
+  if (!(length > 0) || Math.abs(twist) < 1e-9) return;
+  for (let j = 1; j < count; j++) {
+    t0.fromArray(tangents, 3 * j);
+    r.fromArray(normals, 3 * j).applyAxisAngle(t0, (twist * distances[j]!) / length).toArray(normals, 3 * j);
+  }
+}
+
+function transport(x0: Vector3, x1: Vector3, t0: Vector3, t1: Vector3, r: Vector3, v: Vector3, tl: Vector3, turn: Quaternion): void {
+  v.subVectors(x1, x0);
+  const c1 = v.lengthSq();
+  if (c1 < 1e-16) {
+    // Two samples at one place (a corner): the smallest rotation taking one tangent to the other.
+    r.applyQuaternion(turn.setFromUnitVectors(t0, t1));
+  } else {
+    r.addScaledVector(v, (-2 / c1) * v.dot(r));
+    tl.copy(t0).addScaledVector(v, (-2 / c1) * v.dot(t0));
+    v.subVectors(t1, tl);
+    const c2 = v.lengthSq();
+    if (c2 > 1e-16) r.addScaledVector(v, (-2 / c2) * v.dot(r));
+  }
+  // Keep it exactly perpendicular and unit despite rounding.
+  r.addScaledVector(t1, -r.dot(t1));
+  if (r.lengthSq() < 1e-12) referenceNormal(t1, r);
+  r.normalize();
+}
+
+/** The sample interval [j, j + 1] holding distance d, and where in it: the last j with distances[j] ≤ d. */
+function locate(path: BakedPath, u: number): number {
+  const d = (u < 0 ? 0 : u > 1 ? 1 : u) * path.length;
+  const distances = path.distances;
+  let lo = 0, hi = path.count - 1;
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (distances[mid]! <= d) lo = mid;
+    else hi = mid - 1;
+  }
+  const j = Math.min(lo, path.count - 2);
+  const span = distances[j + 1]! - distances[j]!;
+  locatedFraction = span > 0 ? Math.min(1, Math.max(0, (d - distances[j]!) / span)) : 1;
+  return j;
+}
+let locatedFraction = 0;
+
+function lerpAt(array: Float32Array, j: number, f: number, out: Vector3): Vector3 {
+  const a = 3 * j, b = a + 3;
+  return out.set(array[a]! + (array[b]! - array[a]!) * f, array[a + 1]! + (array[b + 1]! - array[a + 1]!) * f, array[a + 2]! + (array[b + 2]! - array[a + 2]!) * f);
 }
 
 /** Position and tangent at progress u ∈ [0, 1] along the path's length. Allocation-free. */
 export function samplePath(path: BakedPath, u: number, position: Vector3, tangent?: Vector3): void {
-  const x = (u < 0 ? 0 : u > 1 ? 1 : u) * (PATH_SAMPLES - 1);
-  const i = Math.min(Math.floor(x), PATH_SAMPLES - 2);
-  const f = x - i;
-  const a = i * 3, b = a + 3;
-  const p = path.points;
-  position.set(p[a]! + (p[b]! - p[a]!) * f, p[a + 1]! + (p[b + 1]! - p[a + 1]!) * f, p[a + 2]! + (p[b + 2]! - p[a + 2]!) * f);
-  if (tangent) {
-    const t = path.tangents;
-    tangent.set(t[a]! + (t[b]! - t[a]!) * f, t[a + 1]! + (t[b + 1]! - t[a + 1]!) * f, t[a + 2]! + (t[b + 2]! - t[a + 2]!) * f).normalize();
+  if (path.count < 2) {
+    position.fromArray(path.points, 0);
+    tangent?.fromArray(path.tangents, 0);
+    return;
   }
+  const j = locate(path, u);
+  const f = locatedFraction;
+  lerpAt(path.points, j, f, position);
+  if (tangent) lerpAt(path.tangents, j, f, tangent).normalize();
+}
+
+const frameTangent = new Vector3();
+const frameNormal = new Vector3();
+const frameBinormal = new Vector3();
+const frameMatrix = new Matrix4();
+
+/**
+ * The path's rotation-minimising frame at progress u as a rotation taking +X to the tangent and +Y
+ * to the frame's normal. Allocation-free.
+ */
+export function pathFrame(path: BakedPath, u: number, out: Quaternion): Quaternion {
+  if (path.count < 2) return out.identity();
+  const j = locate(path, u);
+  const f = locatedFraction;
+  lerpAt(path.tangents, j, f, frameTangent).normalize();
+  lerpAt(path.normals, j, f, frameNormal);
+  frameNormal.addScaledVector(frameTangent, -frameNormal.dot(frameTangent));
+  if (frameNormal.lengthSq() < 1e-12) referenceNormal(frameTangent, frameNormal);
+  frameNormal.normalize();
+  frameBinormal.crossVectors(frameTangent, frameNormal);
+  return out.setFromRotationMatrix(frameMatrix.makeBasis(frameTangent, frameNormal, frameBinormal));
+}
+
+/** Distance along the path of each vertex. */
+export function vertexDistance(path: BakedPath, vertex: number): number {
+  return path.distances[path.vertexSamples[vertex] ?? 0] ?? 0;
+}
+
+/** The segment (vertex index it starts at) holding the sample nearest `point`, and that sample's index. */
+export function nearestSegment(path: BakedPath, point: Vector3): { segment: number; sample: number } {
+  let best = 0, bestDistance = Infinity;
+  for (let j = 0; j < path.count; j++) {
+    const d = scratchB.fromArray(path.points, 3 * j).distanceToSquared(point);
+    if (d < bestDistance) {
+      bestDistance = d;
+      best = j;
+    }
+  }
+  const samples = path.vertexSamples;
+  let segment = 0;
+  for (let v = 0; v < samples.length; v++) if (samples[v]! <= best) segment = v;
+  // The last vertex of an open path ends a segment rather than starting one.
+  if (!path.closed && segment >= samples.length - 1) segment = Math.max(0, samples.length - 2);
+  return { segment, sample: best };
 }

@@ -2,6 +2,7 @@
 // These zod schemas are both the TypeScript types and the validator used by io/restore.
 import { z } from 'zod';
 import modelCatalog from './model-catalog.json';
+import { shapeSchema } from './path-shapes';
 import { id, vec3 } from './schema-parts';
 import { ACTION_TYPES, STYLIZATIONS } from './registry';
 
@@ -115,6 +116,11 @@ export const pathSchema = z.object({
   /** paper §4.1: 0 makes straight segments between vertices. */
   smoothness: z.number().min(0).max(1).default(0.5),
   closed: z.boolean().default(false),
+  /**
+   * paper §4.1: a parametric shape whose parameters generate `points` (io/restore regenerates
+   * them); absent for a freeform path. Version-1 documents without it read as freeform.
+   */
+  shape: shapeSchema.optional(),
 });
 export type MotionPath = z.infer<typeof pathSchema>;
 

@@ -8,6 +8,7 @@
 // scene loads.
 import { z } from 'zod';
 import { resolveTrackCluster } from '../engine/cluster';
+import { shapePoints } from '../engine/path-shapes';
 import { clipParamsSchema, isStylization, STYLIZATIONS } from '../engine/registry';
 import {
   clipSchema,
@@ -125,6 +126,8 @@ function parseUnsafe(input: unknown): ParseResult {
   const objects = restoreList(objectSchema, lists.objects, 'objects', 'object', report);
   const groups = restoreList(groupSchema, lists.groups, 'groups', 'group', report);
   const paths = restoreList(pathSchema, lists.paths, 'paths', 'path', report);
+  // A parametric shape's vertices are its parameters' to make, whatever the file says.
+  for (const entry of paths) if (entry.item.shape) entry.item.points = shapePoints(entry.item.shape);
   const graphs = restoreList(graphSchema, lists.graphs, 'graphs', 'graph', report);
   repairDuplicateIds({ objects, groups, paths, graphs }, report);
 

@@ -77,6 +77,8 @@ export interface TrackSample {
 /** What an Action's compile-time `prepare` knows about the object it will drive. */
 export interface PrepareTarget {
   box: LatticeBox;
+  /** The object's base rotation (its own axes in the world). */
+  rotation: Quaternion;
   path(id: string): BakedPath | null;
 }
 

@@ -1,9 +1,10 @@
 // paper §4.2.2 and §5.1.3 Motion Path: moves the object along a 3D spline by mapping progress to a
 // point on it, plus Path Offset; Is Rotate To Path turns the Align Axis onto the path's tangent.
-// It also records the motion context (position, velocity, tangent, progress) for later phases.
-import { Quaternion, Vector3 } from 'three';
+// The object's own Align Axis (after its base rotation) follows the path's rotation-minimising
+// frame, keeping the roll the object had at rest. It also records the motion context (position, velocity, tangent, progress) for later phases.
+import { Matrix4, Quaternion, Vector3 } from 'three';
 import { z } from 'zod';
-import { samplePath, type BakedPath } from '../../path';
+import { pathFrame, referenceNormal, samplePath, type BakedPath } from '../../path';
 import { AXES, id, vec3 } from '../../schema-parts';
 import { axisVector } from '../geometry';
 import { AXIS_OPTIONS } from '../options';
@@ -20,10 +21,21 @@ interface PreparedMotionPath {
   path: BakedPath | null;
   offset: Vector3;
   rotateToPath: boolean;
-  alignAxis: Vector3;
+  /**
+   * The inverse of the object's rest frame: its Align Axis in the world (after its base rotation)
+   * as +X, the normal nearest up as +Y. path frame · this takes the rest axis onto the tangent.
+   */
+  restInverse: Quaternion;
 }
 
 const IDENTITY = new Quaternion();
+
+function restFrameInverse(alignAxis: Vector3, base: Quaternion): Quaternion {
+  const axis = alignAxis.clone().applyQuaternion(base).normalize();
+  const normal = referenceNormal(axis, new Vector3());
+  const binormal = new Vector3().crossVectors(axis, normal);
+  return new Quaternion().setFromRotationMatrix(new Matrix4().makeBasis(axis, normal, binormal)).invert();
+}
 
 export const motionPathAction = defineAction({
   type: 'motionPath',
@@ -43,7 +55,7 @@ export const motionPathAction = defineAction({
       path: target.path(p.pathId),
       offset: new Vector3(...p.pathOffset),
       rotateToPath: p.rotateToPath,
-      alignAxis: axisVector(p.alignAxis, new Vector3()),
+      restInverse: restFrameInverse(axisVector(p.alignAxis, new Vector3()), target.rotation),
     };
   },
   apply(prepared, sample, frame) {
@@ -63,7 +75,7 @@ export const motionPathAction = defineAction({
     const pose = frame.pose;
     pose.position.copy(motion.position);
     pose.trail.direction.copy(motion.tangent).negate();
-    if (prepared.rotateToPath) frame.align.setFromUnitVectors(prepared.alignAxis, motion.tangent);
+    if (prepared.rotateToPath) pathFrame(path, progress, frame.align).multiply(prepared.restInverse);
     else frame.align.copy(IDENTITY);
   },
 });
