@@ -57,7 +57,8 @@ const DEG = Math.PI / 180;
 // Documents are immutable and an edit keeps the objects it does not touch, so a path object
 // that survives an edit (a drag, say) keeps its baked samples.
 const bakedPaths = new WeakMap<MotionPath, BakedPath>();
-function bakedPathOf(path: MotionPath): BakedPath {
+/** The baked samples of a path object, cached (the viewport draws the same samples). */
+export function bakedPathOf(path: MotionPath): BakedPath {
   let baked = bakedPaths.get(path);
   if (!baked) bakedPaths.set(path, (baked = bakePath(path)));
   return baked;

@@ -37,23 +37,25 @@ export interface ShapeField {
   label: string;
   step: number;
   unit?: string;
+  /** The inspector's upper end, when below the schema's (a slider to 1000 units is no use). */
+  max?: number;
 }
 
 export const SHAPES: Readonly<Record<ShapeKind, { label: string; closed: boolean; smoothness: number; fields: readonly ShapeField[] }>> = {
   star: { label: 'Star', closed: true, smoothness: 0, fields: [
-    { key: 'radius', label: 'Radius', step: 0.05 }, { key: 'innerRadius', label: 'Inner Radius', step: 0.05 }, { key: 'points', label: 'Points', step: 1 },
+    { key: 'radius', label: 'Radius', max: 20, step: 0.05 }, { key: 'innerRadius', label: 'Inner Radius', max: 20, step: 0.05 }, { key: 'points', label: 'Points', step: 1 },
   ] },
-  circle: { label: 'Circle', closed: true, smoothness: 1, fields: [{ key: 'radius', label: 'Radius', step: 0.05 }] },
-  polygon: { label: 'Polygon', closed: true, smoothness: 0, fields: [{ key: 'radius', label: 'Radius', step: 0.05 }, { key: 'sides', label: 'Sides', step: 1 }] },
+  circle: { label: 'Circle', closed: true, smoothness: 1, fields: [{ key: 'radius', label: 'Radius', max: 20, step: 0.05 }] },
+  polygon: { label: 'Polygon', closed: true, smoothness: 0, fields: [{ key: 'radius', label: 'Radius', max: 20, step: 0.05 }, { key: 'sides', label: 'Sides', max: 32, step: 1 }] },
   arc: { label: 'Arc', closed: false, smoothness: 1, fields: [
-    { key: 'radius', label: 'Radius', step: 0.05 }, { key: 'startAngle', label: 'Start Angle', step: 1, unit: '°' }, { key: 'endAngle', label: 'End Angle', step: 1, unit: '°' },
+    { key: 'radius', label: 'Radius', max: 20, step: 0.05 }, { key: 'startAngle', label: 'Start Angle', step: 1, unit: '°' }, { key: 'endAngle', label: 'End Angle', step: 1, unit: '°' },
   ] },
-  ellipse: { label: 'Ellipse', closed: true, smoothness: 1, fields: [{ key: 'radiusX', label: 'Radius X', step: 0.05 }, { key: 'radiusZ', label: 'Radius Z', step: 0.05 }] },
-  rectangle: { label: 'Rectangle', closed: true, smoothness: 0, fields: [{ key: 'width', label: 'Width', step: 0.05 }, { key: 'depth', label: 'Depth', step: 0.05 }] },
+  ellipse: { label: 'Ellipse', closed: true, smoothness: 1, fields: [{ key: 'radiusX', label: 'Radius X', max: 20, step: 0.05 }, { key: 'radiusZ', label: 'Radius Z', max: 20, step: 0.05 }] },
+  rectangle: { label: 'Rectangle', closed: true, smoothness: 0, fields: [{ key: 'width', label: 'Width', max: 40, step: 0.05 }, { key: 'depth', label: 'Depth', max: 40, step: 0.05 }] },
   helix: { label: 'Helix', closed: false, smoothness: 1, fields: [
-    { key: 'radius', label: 'Radius', step: 0.05 }, { key: 'height', label: 'Height', step: 0.05 }, { key: 'turns', label: 'Turns', step: 0.1 },
+    { key: 'radius', label: 'Radius', max: 20, step: 0.05 }, { key: 'height', label: 'Height', max: 40, step: 0.05 }, { key: 'turns', label: 'Turns', max: 20, step: 0.1 },
   ] },
-  line: { label: 'Line', closed: false, smoothness: 0, fields: [{ key: 'length', label: 'Length', step: 0.05 }] },
+  line: { label: 'Line', closed: false, smoothness: 0, fields: [{ key: 'length', label: 'Length', max: 40, step: 0.05 }] },
 };
 
 /** Vertices of a round shape (circle, ellipse): enough that a smooth path through them is round. */

@@ -7,6 +7,14 @@ export const MIN_ZOOM = 20;
 export const MAX_ZOOM = 600;
 const STATUS_SECONDS = 6;
 
+/** The plane a dragged vertex or path moves on, through the point dragged (paper §4.1 vertex editing). */
+export type WorkingPlane = 'xz' | 'xy' | 'yz';
+
+export interface PathVertex {
+  pathId: string;
+  index: number;
+}
+
 export interface UiState {
   /** Selected objects (several, for grouping); the first is the one the inspector shows. */
   selectedObjectIds: string[];
@@ -19,7 +27,12 @@ export interface UiState {
   status: string | null;
   /** Whether the viewport draws the selected object's FFD lattice. */
   showLattice: boolean;
+  /** The motion path vertex selected in the viewport (Delete removes it). */
+  selectedVertex: PathVertex | null;
+  workingPlane: WorkingPlane;
   setShowLattice(show: boolean): void;
+  selectVertex(vertex: PathVertex | null): void;
+  setWorkingPlane(plane: WorkingPlane): void;
   selectObject(id: string | null, additive?: boolean): void;
   selectClips(ids: string[], additive?: boolean): void;
   setZoom(zoom: number): void;
@@ -38,11 +51,19 @@ export const useUi = create<UiState>()((set, get) => ({
   clipboard: [],
   status: null,
   showLattice: true,
+  selectedVertex: null,
+  workingPlane: 'xz',
   setShowLattice(showLattice) {
     set({ showLattice });
   },
+  selectVertex(selectedVertex) {
+    set({ selectedVertex });
+  },
+  setWorkingPlane(workingPlane) {
+    set({ workingPlane });
+  },
   selectObject(id, additive = false) {
-    if (id === null) set({ selectedObjectIds: [], selectedClipIds: [] });
+    if (id === null) set({ selectedObjectIds: [], selectedClipIds: [], selectedVertex: null });
     else if (additive) set({ selectedObjectIds: toggled(get().selectedObjectIds, id) });
     else set({ selectedObjectIds: [id], selectedClipIds: [] });
   },

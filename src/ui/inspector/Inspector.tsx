@@ -12,6 +12,7 @@ import { CommonSection } from './CommonSection';
 import { ObjectSection } from './ObjectSection';
 import { NumberField, Section } from './ParamFields';
 import { durationRange, START_RANGE } from '../fields/ranges';
+import { PathSection } from './PathSection';
 import { StylizationSection } from './StylizationSection';
 
 function ClipInspector({ doc, location }: { doc: SceneDoc; location: ClipLocation }) {
@@ -34,6 +35,7 @@ function ClipInspector({ doc, location }: { doc: SceneDoc; location: ClipLocatio
         />
       </Section>
       <StylizationSection stylization={track.stylization} cluster={cluster} clip={clip} paths={doc.paths} />
+      {cluster.action === 'motionPath' && <PathSection clip={clip} paths={doc.paths} />}
     </>
   );
 }

@@ -2,6 +2,9 @@ import { useThree } from '@react-three/fiber';
 import { useEffect } from 'react';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
+/** The running orbit controls, so a vertex drag or the gizmo can hold the camera still. */
+export const orbitControls: { current: OrbitControls | null } = { current: null };
+
 /** Orbit (left drag), pan (right drag) and zoom (wheel) around the scene's centre. */
 export function OrbitCamera() {
   const camera = useThree((state) => state.camera);
@@ -16,7 +19,9 @@ export function OrbitCamera() {
     controls.update();
     const onChange = () => invalidate();
     controls.addEventListener('change', onChange);
+    orbitControls.current = controls;
     return () => {
+      if (orbitControls.current === controls) orbitControls.current = null;
       controls.removeEventListener('change', onChange);
       controls.dispose();
     };

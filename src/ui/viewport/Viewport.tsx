@@ -6,6 +6,7 @@ import { MeshRegistry } from './mesh-registry';
 import { CustomModelMesh } from './CustomModelMesh';
 import { ObjectMesh } from './ObjectMesh';
 import { OrbitCamera } from './OrbitCamera';
+import { PathLayer } from './PathLayer';
 import { PoseDriver } from './PoseDriver';
 
 export function Viewport() {
@@ -21,6 +22,8 @@ export function Viewport() {
         // preserveDrawingBuffer keeps the last frame readable (pixel checks, snapshots).
         gl={{ preserveDrawingBuffer: true, antialias: true }}
         camera={{ position: [0, 2.8, 7.8], fov: 45, near: 0.1, far: 200 }}
+        // Path lines and vertex handles are picked within a few centimetres (world units).
+        raycaster={{ params: { Line: { threshold: 0.06 }, Points: { threshold: 0.12 } } as never }}
         onPointerMissed={() => useUi.getState().selectObject(null)}
       >
         <color attach="background" args={['#eef1f5']} />
@@ -44,6 +47,7 @@ export function Viewport() {
             ),
           )}
         </Suspense>
+        <PathLayer />
         <PoseDriver registry={registry} />
         <OrbitCamera />
       </Canvas>
