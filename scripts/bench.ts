@@ -3,6 +3,7 @@
 import { AnimationClip, AnimationMixer, Object3D, QuaternionKeyframeTrack, VectorKeyframeTrack } from 'three';
 import { evaluate } from '../src/engine/evaluate';
 import { deformPositions, LATTICE_FLOATS, type LatticeBox } from '../src/engine/ffd';
+import { bakePath } from '../src/engine/path';
 import type { SceneDoc } from '../src/engine/schema';
 import { loadDemoScene } from '../src/io/demo';
 import { parseScene } from '../src/io/restore';
@@ -107,3 +108,25 @@ const offsets = Float32Array.from({ length: LATTICE_FLOATS }, () => (random() - 
 const vertices = Float32Array.from({ length: 30_000 }, () => random() - 0.5);
 const deformed = new Float32Array(vertices.length);
 report('ffd cpu 10k vertices', measure([() => deformPositions(box, offsets, vertices, deformed)], 2, 40, 10)[0]!);
+
+// Motion paths (issue 8): re-baking the one path a vertex drag changed, and 100 objects on helix
+// paths turned to them (rotation-minimising frames), each on a path of its own.
+const rebakeRandom = mulberry32(50);
+const fifty = Array.from({ length: 50 }, (_, i): [number, number, number] => [i * 0.3, rebakeRandom() * 2, rebakeRandom() * 2]);
+report('path rebake', measure([(i) => {
+  const points = fifty.slice();
+  points[i % 50] = [fifty[i % 50]![0], (i % 7) * 0.1, 0];
+  bakePath({ id: 'p', name: 'p', points, smoothness: 0.5, closed: false });
+}], 2, 40, 10)[0]!);
+const helixResult = parseScene({
+  format: 'sway-scene', version: 1, settings: { fps: 30, duration: 4 },
+  objects: Array.from({ length: 100 }, (_, o) => ({ id: `o${o}`, name: `o${o}`, model: 'fish', rotation: [0, o * 3.6, 0] })),
+  paths: Array.from({ length: 100 }, (_, o) => ({ id: `h${o}`, name: `h${o}`, points: [[0, 0, 0], [1, 0, 0]], shape: { kind: 'helix', position: [(o % 10) * 3, 0, Math.floor(o / 10) * 3], turns: 2 + (o % 5) } })),
+  tracks: Array.from({ length: 100 }, (_, o) => ({
+    id: `t${o}`, target: { kind: 'object', id: `o${o}` }, stylization: 'motionPath',
+    clips: [{ id: `c${o}`, start: 0, duration: 4, params: { pathId: `h${o}`, rotateToPath: true, alignAxis: '+X' } }],
+  })),
+});
+if (!helixResult.ok) throw new Error(helixResult.errors.join('\n'));
+const helixDoc = helixResult.doc;
+report('evaluate paths stress', measure([(i) => evaluate(helixDoc, frameTime(helixDoc)(i))])[0]!);

@@ -203,8 +203,19 @@ function transport(x0: Vector3, x1: Vector3, t0: Vector3, t1: Vector3, r: Vector
   r.normalize();
 }
 
+/**
+ * Progress along a path. The hot calls take it in an object: a double passed to a call V8 does
+ * not inline is boxed, one allocation per call (see registry/types.ts TrackSample).
+ */
+export interface PathProgress {
+  progress: number;
+}
+// Initialised with a fraction so that V8 stores the field as an unboxed double.
+const scratchProgress: PathProgress = { progress: 0.5 };
+
 /** The sample interval [j, j + 1] holding distance d, and where in it: the last j with distances[j] ≤ d. */
-function locate(path: BakedPath, u: number): number {
+function locate(path: BakedPath, at: Readonly<PathProgress>): number {
+  const u = at.progress;
   const d = (u < 0 ? 0 : u > 1 ? 1 : u) * path.length;
   const distances = path.distances;
   let lo = 0, hi = path.count - 1;
@@ -215,27 +226,36 @@ function locate(path: BakedPath, u: number): number {
   }
   const j = Math.min(lo, path.count - 2);
   const span = distances[j + 1]! - distances[j]!;
-  locatedFraction = span > 0 ? Math.min(1, Math.max(0, (d - distances[j]!) / span)) : 1;
+  located[0] = span > 0 ? Math.min(1, Math.max(0, (d - distances[j]!) / span)) : 1;
   return j;
 }
-let locatedFraction = 0;
+// Where in its interval `locate` found the distance. A typed array, not a `let`: writing a double to
+// a module variable boxes it, one allocation per frame.
+const located = new Float64Array(1);
 
-function lerpAt(array: Float32Array, j: number, f: number, out: Vector3): Vector3 {
+/** Interpolates samples j and j + 1 at the fraction `locate` left in `located[0]` (no double argument to box). */
+function lerpAt(array: Float32Array, j: number, out: Vector3): Vector3 {
+  const f = located[0]!;
   const a = 3 * j, b = a + 3;
   return out.set(array[a]! + (array[b]! - array[a]!) * f, array[a + 1]! + (array[b + 1]! - array[a + 1]!) * f, array[a + 2]! + (array[b + 2]! - array[a + 2]!) * f);
 }
 
-/** Position and tangent at progress u ∈ [0, 1] along the path's length. Allocation-free. */
+/** Position and tangent at progress u ∈ [0, 1] along the path's length. */
 export function samplePath(path: BakedPath, u: number, position: Vector3, tangent?: Vector3): void {
+  scratchProgress.progress = u;
+  samplePathAt(path, scratchProgress, position, tangent);
+}
+
+/** samplePath with the progress in an object: allocation-free, for per-frame callers. */
+export function samplePathAt(path: BakedPath, at: Readonly<PathProgress>, position: Vector3, tangent?: Vector3): void {
   if (path.count < 2) {
     position.fromArray(path.points, 0);
     tangent?.fromArray(path.tangents, 0);
     return;
   }
-  const j = locate(path, u);
-  const f = locatedFraction;
-  lerpAt(path.points, j, f, position);
-  if (tangent) lerpAt(path.tangents, j, f, tangent).normalize();
+  const j = locate(path, at);
+  lerpAt(path.points, j, position);
+  if (tangent) lerpAt(path.tangents, j, tangent).normalize();
 }
 
 const frameTangent = new Vector3();
@@ -243,21 +263,41 @@ const frameNormal = new Vector3();
 const frameBinormal = new Vector3();
 const frameMatrix = new Matrix4();
 
-/**
- * The path's rotation-minimising frame at progress u as a rotation taking +X to the tangent and +Y
- * to the frame's normal. Allocation-free.
- */
+/** The path's rotation-minimising frame at progress u as a rotation taking +X to the tangent and +Y to the frame's normal. */
 export function pathFrame(path: BakedPath, u: number, out: Quaternion): Quaternion {
+  scratchProgress.progress = u;
+  return pathFrameAt(path, scratchProgress, out);
+}
+
+/** pathFrame with the progress in an object: allocation-free, for per-frame callers. */
+export function pathFrameAt(path: BakedPath, at: Readonly<PathProgress>, out: Quaternion): Quaternion {
   if (path.count < 2) return out.identity();
-  const j = locate(path, u);
-  const f = locatedFraction;
-  lerpAt(path.tangents, j, f, frameTangent).normalize();
-  lerpAt(path.normals, j, f, frameNormal);
-  frameNormal.addScaledVector(frameTangent, -frameNormal.dot(frameTangent));
-  if (frameNormal.lengthSq() < 1e-12) referenceNormal(frameTangent, frameNormal);
-  frameNormal.normalize();
-  frameBinormal.crossVectors(frameTangent, frameNormal);
-  return out.setFromRotationMatrix(frameMatrix.makeBasis(frameTangent, frameNormal, frameBinormal));
+  const j = locate(path, at);
+  const t = lerpAt(path.tangents, j, frameTangent);
+  const tl = Math.sqrt(t.x * t.x + t.y * t.y + t.z * t.z) || 1;
+  t.x /= tl;
+  t.y /= tl;
+  t.z /= tl;
+  const n = lerpAt(path.normals, j, frameNormal);
+  // Gram-Schmidt, written out: three's helpers take doubles as arguments, which may box.
+  const dot = n.x * t.x + n.y * t.y + n.z * t.z;
+  n.x -= t.x * dot;
+  n.y -= t.y * dot;
+  n.z -= t.z * dot;
+  const nl = Math.sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+  if (nl < 1e-6) referenceNormal(t, n);
+  else {
+    n.x /= nl;
+    n.y /= nl;
+    n.z /= nl;
+  }
+  const b = frameBinormal.crossVectors(t, n);
+  // The basis' columns (what makeBasis writes, without its 16-argument set).
+  const e = frameMatrix.elements;
+  e[0] = t.x; e[1] = t.y; e[2] = t.z;
+  e[4] = n.x; e[5] = n.y; e[6] = n.z;
+  e[8] = b.x; e[9] = b.y; e[10] = b.z;
+  return out.setFromRotationMatrix(frameMatrix);
 }
 
 /** Distance along the path of each vertex. */

@@ -9,7 +9,7 @@ import { useEffect, useMemo } from 'react';
 import { BufferAttribute, BufferGeometry, Line, LineBasicMaterial, Points, PointsMaterial, Vector3, type Camera } from 'three';
 import { bakedPathOf } from '../../engine/compile';
 import { compiledSceneOf } from '../../engine/evaluate';
-import { nearestSegment, samplePath } from '../../engine/path';
+import { nearestSegment, samplePathAt } from '../../engine/path';
 import type { MotionPath, SceneDoc, Vec3 } from '../../engine/schema';
 import { findClip } from '../../store/edits';
 import { deleteVertex, insertVertex, moveVertex, pathsOfObject, translatePath } from '../../store/path-edits';
@@ -193,7 +193,7 @@ function PlayheadMarker({ objectId }: { objectId: string }) {
     const motion = o >= 0 ? compiledSceneOf(doc).frames[o]?.motion : undefined;
     marker.visible = !!motion?.path;
     if (!motion?.path) return;
-    samplePath(motion.path, motion.progress, at);
+    samplePathAt(motion.path, motion, at);
     const position = marker.geometry.getAttribute('position') as BufferAttribute;
     at.toArray(position.array as Float32Array, 0);
     position.needsUpdate = true;

@@ -4,7 +4,7 @@
 // frame, keeping the roll the object had at rest. It also records the motion context (position, velocity, tangent, progress) for later phases.
 import { Matrix4, Quaternion, Vector3 } from 'three';
 import { z } from 'zod';
-import { pathFrame, referenceNormal, samplePath, type BakedPath } from '../../path';
+import { pathFrameAt, referenceNormal, samplePathAt, type BakedPath } from '../../path';
 import { AXES, id, vec3 } from '../../schema-parts';
 import { axisVector } from '../geometry';
 import { AXIS_OPTIONS } from '../options';
@@ -67,7 +67,7 @@ export const motionPathAction = defineAction({
     motion.clipStart = sample.start;
     motion.path = path;
     motion.progress = progress;
-    samplePath(path, progress, motion.position, motion.tangent);
+    samplePathAt(path, sample, motion.position, motion.tangent);
     // d position / dt = path length · d progress / dt, along the tangent (the baked path is
     // parametrised by arc length).
     motion.velocity.copy(motion.tangent).multiplyScalar(path.length * sample.progressRate);
@@ -75,7 +75,7 @@ export const motionPathAction = defineAction({
     const pose = frame.pose;
     pose.position.copy(motion.position);
     pose.trail.direction.copy(motion.tangent).negate();
-    if (prepared.rotateToPath) pathFrame(path, progress, frame.align).multiply(prepared.restInverse);
+    if (prepared.rotateToPath) pathFrameAt(path, sample, frame.align).multiply(prepared.restInverse);
     else frame.align.copy(IDENTITY);
   },
 });
