@@ -216,7 +216,8 @@ export function PathLayer() {
     if (fromClip) ids.add(fromClip);
     return ids;
   }, [doc, clipId, objectId]);
-  const clipTarget = clipId ? findClip(doc, clipId)?.track.target : undefined;
+  // The dot is for the object whose path is shown: the selected object's, or a Motion Path clip's.
+  const clipTarget = clipPathId(doc, clipId) ? findClip(doc, clipId!)?.track.target : undefined;
   const markerObject = objectId ?? (clipTarget?.kind === 'object' ? clipTarget.id : null);
 
   useEffect(() => {
