@@ -7,7 +7,10 @@ import { evaluate } from '../../src/engine/evaluate';
 import { bakePath, pathFrame, samplePath, type BakedPath } from '../../src/engine/path';
 import { defaultShape, shapePoints, shapeSchema, type PathShape } from '../../src/engine/path-shapes';
 import type { MotionPath, Vec3 } from '../../src/engine/schema';
+import { compactScene } from '../../src/io/compact';
+import { loadDemoScene } from '../../src/io/demo';
 import { parseScene } from '../../src/io/restore';
+import { createPathForClip } from '../../src/store/path-edits';
 import { mulberry32, uniform } from './helpers/random';
 import { linearClip, object, rawScene, restore, track } from './helpers/scene';
 
@@ -317,5 +320,11 @@ describe('shapes in documents', () => {
     const doc = restore(rawScene({ paths: [{ id: 'p', name: 'p', points: [[0, 0, 0], [1, 2, 3]] }] }));
     expect(doc.paths[0]!.shape).toBeUndefined();
     expect(doc.paths[0]!.points).toEqual([[0, 0, 0], [1, 2, 3]]);
+  });
+
+  it('a shape survives a share link’s compaction: parseScene(compactScene(doc)) gives it back', () => {
+    const doc = createPathForClip(loadDemoScene(), 'ball-path-1', 'star');
+    const back = parseScene(JSON.parse(JSON.stringify(compactScene(doc))));
+    expect(back.ok && back.doc).toEqual(doc);
   });
 });
