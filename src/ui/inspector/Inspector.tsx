@@ -14,6 +14,7 @@ import { CommonSection } from './CommonSection';
 import { ObjectSection } from './ObjectSection';
 import { NumberField, Section } from './ParamFields';
 import { durationRange, START_RANGE } from '../fields/ranges';
+import { PathSection } from './PathSection';
 import { StylizationSection } from './StylizationSection';
 
 function ClipInspector({ doc, location }: { doc: SceneDoc; location: ClipLocation }) {
@@ -38,6 +39,7 @@ function ClipInspector({ doc, location }: { doc: SceneDoc; location: ClipLocatio
         />
       </Section>
       <StylizationSection track={track} cluster={cluster} clip={clip} paths={doc.paths} />
+      {cluster.action === 'motionPath' && <PathSection clip={clip} paths={doc.paths} />}
     </>
   );
 }
