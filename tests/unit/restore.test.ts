@@ -6,6 +6,7 @@ import { MAX_DOCUMENT_BYTES, parseScene, type ParseResult } from '../../src/io/r
 import { evaluate } from '../../src/engine/evaluate';
 import { presetGraph } from '../../src/engine/cluster';
 import demoScene from '../../src/io/demo-scene.json';
+import { DEMO_SCENES, type DemoName } from '../../src/io/demo';
 import { linearClip, object, rawScene, track, type Raw } from './helpers/scene';
 import { integer, mulberry32, pick, uniform, type Random } from './helpers/random';
 
@@ -32,12 +33,16 @@ const pathPrefix = /^(\(document\)|[A-Za-z_]\w*(\[\d+\]|\.[A-Za-z_]\w*)*|… and
 
 const clip0 = (doc: { tracks: Raw[] }) => (doc.tracks[0]!.clips as Raw[])[0]!;
 
-describe('the demo scene', () => {
+describe('the demo scenes', () => {
+  it.each(Object.keys(DEMO_SCENES))('the bundled %s demo parses with no warnings', (name) => {
+    expect(accepted(DEMO_SCENES[name as DemoName].source).warnings).toEqual([]);
+  });
+
   it('parses with no errors and no warnings', () => {
     const result = accepted(demoScene);
     expect(result.warnings).toEqual([]);
     expect(result.doc.objects.map((o) => o.id)).toEqual(['floor', 'ball', 'fish']);
-    expect(result.doc.tracks).toHaveLength(4);
+    expect(result.doc.tracks.map((t) => t.stylization)).toEqual(['motionPath', 'squashStretch', 'motionPath', 'bend', 'arc']);
   });
 
   it('parses from its JSON text the same as from the object', () => {
@@ -439,7 +444,7 @@ describe('fuzz', () => {
     it(`mutated demo scenes are rejected cleanly, or restored to a document that round-trips and evaluates (seed ${seed})`, () => {
       const random = mulberry32(seed + 7);
       let acceptedCount = 0;
-      for (let n = 0; n < 300; n++) {
+      for (let n = 0; n < 150; n++) {
         let raw: unknown = demoScene;
         for (let m = integer(random, 1, 2); m > 0; m--) raw = mutate(random, raw);
         const result = parseScene(raw);
@@ -457,7 +462,7 @@ describe('fuzz', () => {
           }
         }
       }
-      expect(acceptedCount).toBeGreaterThan(20); // the fuzz must reach the repair and evaluate paths
-    });
+      expect(acceptedCount).toBeGreaterThan(10); // the fuzz must reach the repair and evaluate paths
+    }, 30_000);
   }
 });

@@ -1,7 +1,14 @@
 // The top bar's Scene menu: copy a link, add a model, and the recent (autosaved) scenes.
 import { useEffect, useRef, useState } from 'react';
-import { copyLink, openRecent, refreshRecent, useSession } from '../session/session';
+import { copyLink, openRecent, refreshRecent, startNewSceneRecord, useSession } from '../session/session';
 import { addModelFile } from './add-model';
+import { DEMO_SCENES, type DemoName } from '../../io/demo';
+import { useScene } from '../../store/scene-store';
+
+/** Opens a bundled demo as a scene of its own (one undo step; the scene it replaces stays in Recent). */
+function openDemo(name: DemoName): void {
+  if (useScene.getState().load(DEMO_SCENES[name].source, DEMO_SCENES[name].label)) startNewSceneRecord();
+}
 
 const when = (ms: number) => {
   const date = new Date(ms);
@@ -41,6 +48,12 @@ export function SceneMenu() {
         <div className="menu" role="menu" aria-label="Scene">
           <button type="button" role="menuitem" onClick={run(() => void copyLink())}>Copy link <kbd>Ctrl+Shift+C</kbd></button>
           <button type="button" role="menuitem" onClick={run(() => modelInput.current?.click())}>Add model…</button>
+          <div className="menu-heading">Demo scenes</div>
+          {(Object.keys(DEMO_SCENES) as DemoName[]).map((name) => (
+            <button key={name} type="button" role="menuitem" onClick={run(() => openDemo(name))}>
+              {DEMO_SCENES[name].label}
+            </button>
+          ))}
           <div className="menu-heading">Recent scenes</div>
           {recent.length === 0 && <div className="menu-empty">None yet: your scenes are kept here as you work.</div>}
           {recent.map((scene) => (
