@@ -2,8 +2,8 @@
 // its drawing buffer) and pixels of a colour class are counted and located.
 import type { Page } from '@playwright/test';
 
-/** red: the ball; blue: the fish; amber: the lattice cage of the selected object. */
-export type ColourClass = 'red' | 'blue' | 'amber';
+/** red: the ball; blue: the fish; amber: the lattice cage of the selected object; yellow: the duck demo's duck. */
+export type ColourClass = 'red' | 'blue' | 'amber' | 'yellow';
 
 export interface Blob2D {
   count: number;
@@ -12,6 +12,8 @@ export interface Blob2D {
   y: number;
   minY: number;
   maxY: number;
+  minX: number;
+  maxX: number;
 }
 
 export async function nextFrames(page: Page, frames = 2): Promise<void> {
@@ -33,7 +35,7 @@ export async function findColour(page: Page, colour: ColourClass): Promise<Blob2
     const context = copy.getContext('2d')!;
     context.drawImage(canvas, 0, 0);
     const { data } = context.getImageData(0, 0, copy.width, copy.height);
-    let count = 0, sx = 0, sy = 0, minY = Infinity, maxY = -Infinity;
+    let count = 0, sx = 0, sy = 0, minY = Infinity, maxY = -Infinity, minX = Infinity, maxX = -Infinity;
     for (let y = 0; y < copy.height; y++) {
       for (let x = 0; x < copy.width; x++) {
         const i = 4 * (y * copy.width + x);
@@ -41,15 +43,18 @@ export async function findColour(page: Page, colour: ColourClass): Promise<Blob2
         const match =
           wanted === 'red' ? r > 110 && r > 2 * g && r > 2 * b
           : wanted === 'blue' ? b > 110 && b > r + 50 && b > g + 20
+          : wanted === 'yellow' ? r > 90 && g > 0.72 * r && g < 1.05 * r && b < 0.5 * g
           : r > 200 && g > 120 && g < 190 && b < 90;
         if (!match) continue;
         count++; sx += x; sy += y;
         if (y < minY) minY = y;
         if (y > maxY) maxY = y;
+        if (x < minX) minX = x;
+        if (x > maxX) maxX = x;
       }
     }
     const scale = canvas.width / canvas.clientWidth;
-    return { count, x: sx / count / scale, y: sy / count / scale, minY: minY / scale, maxY: maxY / scale };
+    return { count, x: sx / count / scale, y: sy / count / scale, minY: minY / scale, maxY: maxY / scale, minX: minX / scale, maxX: maxX / scale };
   }, colour);
 }
 

@@ -149,6 +149,8 @@ export interface EffectModule<Schema extends z.ZodObject = z.ZodObject> {
   readonly icon: string;
   /** Its clips' colour on the timeline. */
   readonly color: string;
+  /** A clip's name on the timeline when it depends on its parameters (the label otherwise). */
+  clipName?(params: Readonly<Record<string, unknown>>): string;
   /** The Action node its preset cluster connects. */
   readonly action: string;
   /** Parameters of its own, beside its Action's (none for the basic manipulations). */

@@ -2,7 +2,6 @@
 // of the same stylization too), drag an edge to trim. Snaps unless Alt is held. A drag previews
 // live and is one undo step; a drop that would overlap is refused and shown in red.
 import { memo, useRef, useState, type PointerEvent as ReactPointerEvent } from 'react';
-import { presetInfo } from '../../engine/presets';
 import { effectModule } from '../../engine/registry';
 import { clipInactiveReason } from '../../engine/requirements';
 import type { Clip, Track } from '../../engine/schema';
@@ -25,7 +24,8 @@ interface DragState {
 }
 
 export function clipLabel(track: Track, clip: Clip): string {
-  return `${presetInfo(track.stylization).label} ${clip.direction === 'forward' ? '»' : '«'}`;
+  const effect = effectModule(track.stylization);
+  return `${effect.clipName?.(clip.params) ?? effect.label} ${clip.direction === 'forward' ? '»' : '«'}`;
 }
 
 const OVERLAP_MESSAGE = 'Clips in one track can’t overlap: the drop was refused.';

@@ -148,6 +148,7 @@ export const squashStretchEffect = defineEffect({
   color: '#c2543a',
   action: 'scale',
   params,
+  clipName: (p) => (p.squashOrStretch === 'stretch' ? 'Stretch' : 'Squash'),
   fields: [
     { key: 'squashOrStretch', label: 'Squash or Stretch', kind: 'select', options: [{ value: 'squash', label: 'Squash' }, { value: 'stretch', label: 'Stretch' }] },
     { key: 'scaleAxis', label: 'Scale Axis', kind: 'select', options: [{ value: 'X', label: 'X' }, { value: 'Y', label: 'Y' }, { value: 'Z', label: 'Z' }] },

@@ -1,0 +1,102 @@
+import { expect, test } from '@playwright/test';
+import { findColour, openApp, openFile, setTime, waitForColour } from './canvas';
+
+// The principle presets as a person meets them: in the library, on the bundled demos, and in the
+// inspector; each checked on the canvas.
+
+const ratio = (blob: { minX: number; maxX: number; minY: number; maxY: number }) => (blob.maxX - blob.minX) / (blob.maxY - blob.minY);
+
+test('the demo ball squashes at a floor contact and stretches as it falls; muting the track undoes both', async ({ page }) => {
+  await openApp(page);
+  for (const label of ['Squash & Stretch', 'Follow Through', 'Arc', 'Anticipation']) {
+    await expect(page.getByRole('complementary', { name: 'Preset library' }).getByText(label, { exact: true }).first()).toBeVisible();
+  }
+  await setTime(page, 23 / 30); // the first contact (paper Figure 2g)
+  const squashed = await findColour(page, 'red');
+  await setTime(page, 0.6); // falling, stretched along Y
+  const stretched = await findColour(page, 'red');
+
+  await page.getByRole('button', { name: 'Mute Squash & Stretch track of Ball' }).click();
+  await setTime(page, 23 / 30);
+  const plain = await findColour(page, 'red');
+  await setTime(page, 0.6);
+  const plainFalling = await findColour(page, 'red');
+
+  expect(ratio(squashed) / ratio(plain)).toBeGreaterThan(1.4); // wider than tall
+  expect(ratio(stretched) / ratio(plainFalling)).toBeLessThan(0.9); // taller than wide
+});
+
+test('squash clips pause the motion path: the ball stays put across a squash, and the curve plot shows it', async ({ page }) => {
+  await openApp(page);
+  await setTime(page, 22 / 30);
+  const early = await findColour(page, 'red');
+  await setTime(page, 25 / 30);
+  const late = await findColour(page, 'red');
+  // The squash clip runs 0.693–0.853 s: the ball's centre does not travel across it.
+  expect(Math.abs((early.minX + early.maxX) / 2 - (late.minX + late.maxX) / 2)).toBeLessThan(3);
+
+  await page.getByRole('button', { name: 'Motion Path »' }).first().click();
+  await expect(page.getByRole('heading', { name: 'Motion Path — Ball' })).toBeVisible();
+  // The ball's motion path curve has a flat segment (two points of one value) per contact.
+  const path = await page.getByTestId('curve-path').getAttribute('d');
+  const ys = path!.split(/[ML]/).filter(Boolean).map((pair) => Number(pair.trim().split(' ')[1]));
+  let flatRuns = 0;
+  for (let i = 2; i < ys.length; i++) if (ys[i] === ys[i - 1] && ys[i - 1] === ys[i - 2] && ys[i - 2] !== ys[i - 3]) flatRuns++;
+  expect(flatRuns).toBeGreaterThanOrEqual(3);
+});
+
+test('the duck demo: anticipation bends it back before the dash, follow through makes it lag while it moves', async ({ page }) => {
+  await openApp(page);
+  await page.getByRole('button', { name: 'Scene ▾' }).click();
+  await page.getByRole('menuitem', { name: /Duck dash/ }).click();
+  await expect(page.getByText('Duck dash (paper Figure 2 a–c)')).toBeVisible();
+  await setTime(page, 0);
+  await waitForColour(page, 'yellow'); // the duck's model loads when the scene first needs it
+  const rest = await findColour(page, 'yellow');
+  await setTime(page, 1.1); // anticipation held, before the dash
+  const pulled = await findColour(page, 'yellow');
+  await setTime(page, 1.6); // dashing
+  const dashing = await findColour(page, 'yellow');
+  // Bent backwards (towards −X, screen left) from its bottom: the duck's mass shifts left, its feet stay.
+  expect(pulled.x).toBeLessThan(rest.x - 2);
+  expect(Math.abs(pulled.maxY - rest.maxY)).toBeLessThan(3);
+  expect(dashing.minX).toBeGreaterThan(rest.minX + 20); // it has left
+});
+
+test('anticipation’s Action switches to Scale in the inspector; its clip keeps its timing and swells the duck', async ({ page }) => {
+  await openApp(page);
+  await page.getByRole('button', { name: 'Scene ▾' }).click();
+  await page.getByRole('menuitem', { name: /Duck dash/ }).click();
+  await page.getByRole('button', { name: 'Anticipation »' }).click();
+  const inspector = page.getByRole('complementary', { name: 'Inspector' });
+  await expect(inspector.getByText('Anticipation parameters')).toBeVisible();
+  await inspector.getByLabel('Action', { exact: true }).selectOption({ label: 'Scale' });
+  await expect(inspector.getByText('Anticipation (Scale) parameters')).toBeVisible();
+  await expect(inspector.getByLabel('Start', { exact: true })).toHaveValue('0.2');
+  await expect(inspector.getByLabel('Duration', { exact: true })).toHaveValue('1.1');
+  await expect(inspector.getByLabel('End Scale X')).toHaveValue('1.25');
+
+  await setTime(page, 0);
+  await waitForColour(page, 'yellow');
+  const rest = await findColour(page, 'yellow');
+  await setTime(page, 1.1);
+  const swollen = await findColour(page, 'yellow');
+  expect(swollen.count).toBeGreaterThan(rest.count * 1.2);
+
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(inspector.getByText('Anticipation parameters')).toBeVisible();
+});
+
+test('an arc clip with no motion path under it is drawn inactive, and the inspector says why', async ({ page }) => {
+  await openApp(page);
+  const scene = {
+    format: 'sway-scene', version: 1, name: 'Lonely arc',
+    objects: [{ id: 'fish', name: 'Fish', model: 'fish', position: [0, 1, 0], color: '#3d8fd6' }],
+    tracks: [{ id: 'a', target: { kind: 'object', id: 'fish' }, stylization: 'arc', clips: [{ id: 'a1', start: 0, duration: 1, params: {} }] }],
+  };
+  await openFile(page, 'lonely.json', JSON.stringify(scene));
+  const clip = page.getByRole('button', { name: 'Arc »' });
+  await expect(clip).toHaveClass(/inactive/);
+  await clip.click();
+  await expect(page.getByRole('note')).toContainText('No motion path clip of this object runs during this clip');
+});
