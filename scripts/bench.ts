@@ -9,7 +9,7 @@ import { loadDemoScene } from '../src/io/demo';
 import { parseScene } from '../src/io/restore';
 import { parseSceneHash, toBase64Url } from '../src/io/share-link';
 import { zlibSync } from 'fflate';
-import { stressSceneInput } from '../tests/fixtures/stress-scene';
+import { principlesStressInput, stressSceneInput } from '../tests/fixtures/stress-scene';
 import { mulberry32 } from '../tests/unit/helpers/random';
 
 interface Figure { median: number; min: number; max: number }
@@ -91,6 +91,15 @@ report('evaluate stress', stressFigure!);
 report('mixer stress', mixerFigure!);
 console.log(`# evaluate stress / mixer stress: ${(stressFigure!.median / mixerFigure!.median).toFixed(2)}× (medians)`);
 
+// The principle presets (motion path with squash pauses, squash and stretch, follow through, arc).
+const principlesResult = parseScene(principlesStressInput());
+if (!principlesResult.ok) throw new Error(principlesResult.errors.join('\n'));
+const principles = principlesResult.doc;
+const principlesTime = frameTime(principles);
+const [principlesFigure, principlesMixer] = measure([(i) => evaluate(principles, principlesTime(i)), () => mixer.update(1 / stress.settings.fps)]);
+report('evaluate principles stress', principlesFigure!);
+console.log(`# evaluate principles stress / mixer stress: ${(principlesFigure!.median / principlesMixer!.median).toFixed(2)}× (medians, same run)`);
+
 /**
  * Heap growth over 10,000 calls after a collection. The per-frame loop must allocate nothing; the
  * same loop around a function that does nothing measures what the loop itself costs (the time
@@ -108,6 +117,8 @@ let sink = 0;
 const loopOnly = heapGrowth((t) => (sink += t > 1e9 ? 1 : 0));
 const growth = heapGrowth((t) => evaluate(stress, t));
 console.log(`evaluate stress heap growth: ${Math.max(0, growth - loopOnly)} bytes over 10000 frames${sink ? '' : ''}`);
+const principlesGrowth = heapGrowth((t) => evaluate(principles, t));
+console.log(`evaluate principles stress heap growth: ${Math.max(0, principlesGrowth - loopOnly)} bytes over 10000 frames`);
 
 const random = mulberry32(10_000);
 const box: LatticeBox = { min: [-0.5, -0.5, -0.5], max: [0.5, 0.5, 0.5] };

@@ -10,7 +10,7 @@ import { Quaternion, Vector3 } from 'three';
 import { z } from 'zod';
 import { LATTICE_FLOATS, LATTICE_POINTS, restCoordinate, type LatticeBox } from '../../ffd';
 import type { LatticeWriter } from '../../lattice-accumulator';
-import { samplePath } from '../../path';
+import { samplePathAt } from '../../path';
 import { AXES } from '../../schema-parts';
 import { axisVector } from '../geometry';
 import { AXIS_OPTIONS } from '../options';
@@ -24,54 +24,64 @@ const turn = new Quaternion();
 const here = new Vector3(), hereTangent = new Vector3();
 const there = new Vector3(), thereTangent = new Vector3();
 const offset = new Vector3();
+const shift = new Vector3();
+const anchor = { progress: 0.5 };
 
 export class ArcWriter implements LatticeWriter {
   amount = 0;
   /** This frame's displacement of each control point, xyz. */
   readonly displacement = new Float64Array(LATTICE_FLOATS);
-  private readonly axis: Vector3;
   private readonly axisIndex: number;
   private readonly sign: number;
   private readonly center: Vector3;
+  /** Each slice's distance from the centre along the Align Axis (model units, signed by the axis). */
+  private readonly along = new Float64Array(4);
+  /** Each control point's slice, rest position, and offset across the axis from the centre line. */
+  private readonly slice = new Uint8Array(LATTICE_POINTS);
+  private readonly rest = new Float64Array(LATTICE_FLOATS);
+  private readonly across = new Float64Array(LATTICE_FLOATS);
 
-  constructor(private readonly box: LatticeBox, alignAxis: (typeof AXES)[number]) {
-    this.axis = axisVector(alignAxis, new Vector3());
-    this.axisIndex = 'XYZ'.indexOf(alignAxis[1]!);
+  constructor(box: LatticeBox, alignAxis: (typeof AXES)[number]) {
+    const axis = axisVector(alignAxis, new Vector3());
+    const a = (this.axisIndex = 'XYZ'.indexOf(alignAxis[1]!));
     this.sign = alignAxis[0] === '-' ? -1 : 1;
     this.center = new Vector3((box.min[0] + box.max[0]) / 2, (box.min[1] + box.max[1]) / 2, (box.min[2] + box.max[2]) / 2);
+    for (let q = 0; q < 4; q++) this.along[q] = (restCoordinate(box, q * (a === 0 ? 1 : a === 1 ? 4 : 16), a) - this.center.getComponent(a)) * this.sign;
+    const v = new Vector3();
+    for (let p = 0; p < LATTICE_POINTS; p++) {
+      this.slice[p] = a === 0 ? p % 4 : a === 1 ? Math.floor(p / 4) % 4 : Math.floor(p / 16);
+      v.set(restCoordinate(box, p, 0), restCoordinate(box, p, 1), restCoordinate(box, p, 2));
+      v.toArray(this.rest, 3 * p);
+      v.sub(this.center);
+      v.addScaledVector(axis, -v.dot(axis));
+      v.toArray(this.across, 3 * p);
+    }
   }
 
   /** Computes this frame's displacements from the object's motion context; false without a path. */
   bend(frame: ObjectFrame): boolean {
-    const { path, progress } = frame.motion;
+    const { path } = frame.motion;
     if (!path || path.length < 1e-9) return false;
     const scale = frame.baseScale;
     world.copy(frame.align).multiply(frame.baseQuaternion).multiply(frame.spin);
     inverse.copy(world).invert();
-    samplePath(path, progress, here, hereTangent);
-    const a = this.axisIndex;
-    const axisScale = scale.getComponent(a);
-    for (let slice = 0; slice < 4; slice++) {
+    samplePathAt(path, frame.motion, here, hereTangent);
+    const axisScale = scale.getComponent(this.axisIndex);
+    for (let q = 0; q < 4; q++) {
       // The anchor: this slice's distance from the centre along the Align Axis, in world units.
-      const along = (restCoordinate(this.box, slice * (a === 0 ? 1 : a === 1 ? 4 : 16), a) - this.center.getComponent(a)) * this.sign;
-      const u = progress + (along * axisScale) / path.length;
-      const clamped = u < 0 ? 0 : u > 1 ? 1 : u;
-      samplePath(path, clamped, there, thereTangent);
-      there.addScaledVector(thereTangent, (u - clamped) * path.length);
-      turn.setFromUnitVectors(hereTangent, thereTangent);
-      for (let p = 0; p < LATTICE_POINTS; p++) {
-        const index = a === 0 ? p % 4 : a === 1 ? Math.floor(p / 4) % 4 : Math.floor(p / 16);
-        if (index !== slice) continue;
-        // The point's offset across the axis, in world space, turned to the anchor's tangent.
-        const rx = restCoordinate(this.box, p, 0), ry = restCoordinate(this.box, p, 1), rz = restCoordinate(this.box, p, 2);
-        offset.set(rx - this.center.x, ry - this.center.y, rz - this.center.z);
-        offset.addScaledVector(this.axis, -offset.dot(this.axis));
-        offset.multiply(scale).applyQuaternion(world).applyQuaternion(turn);
-        // Back into the object's frame, relative to its centre: S⁻¹ R⁻¹ (anchor − here + offset).
-        offset.add(there).sub(here).applyQuaternion(inverse).divide(scale).add(this.center);
-        this.displacement[3 * p] = offset.x - rx;
-        this.displacement[3 * p + 1] = offset.y - ry;
-        this.displacement[3 * p + 2] = offset.z - rz;
+      const u = frame.motion.progress + (this.along[q]! * axisScale) / path.length;
+      anchor.progress = u < 0 ? 0 : u > 1 ? 1 : u;
+      samplePathAt(path, anchor, there, thereTangent);
+      there.addScaledVector(thereTangent, (u - anchor.progress) * path.length);
+      // Object frame: S⁻¹ R⁻¹ (anchor − here + T R S w), T the turn from here's tangent to the anchor's.
+      turn.setFromUnitVectors(hereTangent, thereTangent).premultiply(inverse).multiply(world);
+      shift.copy(there).sub(here).applyQuaternion(inverse).divide(scale).add(this.center);
+      for (let p = 0, w = 0; p < LATTICE_POINTS; p++, w += 3) {
+        if (this.slice[p] !== q) continue;
+        offset.set(this.across[w]! * scale.x, this.across[w + 1]! * scale.y, this.across[w + 2]! * scale.z).applyQuaternion(turn).divide(scale).add(shift);
+        this.displacement[w] = offset.x - this.rest[w]!;
+        this.displacement[w + 1] = offset.y - this.rest[w + 1]!;
+        this.displacement[w + 2] = offset.z - this.rest[w + 2]!;
       }
     }
     return true;

@@ -245,12 +245,16 @@ export const bendAction = defineAction({
     let amount = sample.progress;
     if (prepared.bySpeed || writer instanceof MotionBendWriter) {
       const v = frame.motion.velocity;
-      if (prepared.bySpeed) amount *= speedAmount(v.length(), prepared.size * Math.max(frame.baseScale.x, frame.baseScale.y, frame.baseScale.z));
+      if (prepared.bySpeed) {
+        // speedAmount, written out: a number returned from a call the engine does not inline is boxed.
+        const n = Math.sqrt(v.x * v.x + v.y * v.y + v.z * v.z) / Math.max(prepared.size * Math.max(frame.baseScale.x, frame.baseScale.y, frame.baseScale.z), 1e-9);
+        amount *= n / (1 + n);
+      }
       if (writer instanceof MotionBendWriter) {
         // Against the velocity, in the object's own frame: world = align · base · spin.
         spin.copy(frame.align).multiply(frame.baseQuaternion).multiply(frame.spin).invert();
         velocity.copy(v).applyQuaternion(spin).divide(frame.baseScale);
-        if (!writer.aim(-velocity.x, -velocity.y, -velocity.z)) return;
+        if (!writer.aimAgainst(velocity)) return;
       }
     }
     if (amount === 0) return;

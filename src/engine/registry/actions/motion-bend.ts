@@ -42,9 +42,13 @@ export class MotionBendWriter implements LatticeWriter {
     this.lengths = Float64Array.from(distinct);
   }
 
-  /** Bends towards `direction` (any length; only its part across the length axis counts). False when there is none. */
-  aim(x: number, y: number, z: number): boolean {
+  /**
+   * Bends away from `motion` (any length; only its part across the length axis counts). False when
+   * there is none. Takes a vector, not numbers: a number passed to a call may be boxed.
+   */
+  aimAgainst(motion: Vector3): boolean {
     const L = this.length;
+    const x = -motion.x, y = -motion.y, z = -motion.z;
     const along = x * L.x + y * L.y + z * L.z;
     this.direction.set(x - along * L.x, y - along * L.y, z - along * L.z);
     const size = this.direction.length();
