@@ -4,8 +4,22 @@ import { fileURLToPath } from 'node:url';
 
 const here = (file: string) => fileURLToPath(new URL(file, import.meta.url));
 
+// r3f 9 constructs THREE.Clock, deprecated since three r183 (a warning at every load): give it a
+// clock on THREE.Timer instead (src/ui/viewport/timer-clock.ts). Both in the build and in dev's
+// pre-bundled dependencies.
+const R3F_CLOCK = 'new THREE.Clock()';
+const timerClock = {
+  name: 'sway-r3f-timer-clock',
+  transform(code: string, id: string) {
+    if (!id.includes('@react-three') || !code.includes(R3F_CLOCK)) return null;
+    const clock = JSON.stringify(here('./src/ui/viewport/timer-clock.ts'));
+    return { code: `import { TimerClock as __SwayTimerClock } from ${clock};\n${code.replaceAll(R3F_CLOCK, 'new __SwayTimerClock()')}`, map: null };
+  },
+};
+
 export default defineConfig({
-  plugins: [react()],
+  plugins: [react(), timerClock],
+  optimizeDeps: { rolldownOptions: { plugins: [timerClock] } },
   base: './',
   build: {
     // three.js alone is ~600 kB minified; the app is one page, so one chunk is fine.

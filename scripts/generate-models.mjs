@@ -2,7 +2,8 @@
 //
 //   node scripts/generate-models.mjs
 //
-// Writes public/models/{ball,duck,fish,floor}.glb and src/engine/model-catalog.json.
+// Writes public/models/{ball,duck,fish,floor,box,cylinder,cone,torus,capsule}.glb and
+// src/engine/model-catalog.json.
 // Output is deterministic: running it twice yields byte-identical files.
 //
 // Every model is ONE mesh with ONE indexed geometry carrying position, normal and
@@ -92,6 +93,28 @@ function fish() {
   return mergeCentred([body, tail, dorsal, ...eyes]);
 }
 
+// Primitives for the Add menu: about a unit across, subdivided so the lattice bends them smoothly.
+function box() {
+  return paint(new THREE.BoxGeometry(0.9, 0.9, 0.9, 8, 8, 8), WHITE);
+}
+
+function cylinder() {
+  return paint(new THREE.CylinderGeometry(0.4, 0.4, 1, 40, 12), WHITE);
+}
+
+function cone() {
+  return paint(new THREE.ConeGeometry(0.45, 1, 40, 12), WHITE);
+}
+
+function torus() {
+  // Standing up, like a ring on its edge, facing the camera.
+  return paint(new THREE.TorusGeometry(0.35, 0.14, 20, 48), WHITE);
+}
+
+function capsule() {
+  return paint(new THREE.CapsuleGeometry(0.3, 0.5, 8, 24, 8), WHITE);
+}
+
 function floor() {
   // Box sides and bottom; its own top face is removed and replaced by a checker of quads.
   const slab = paint(new THREE.BoxGeometry(20, 0.1, 20), WHITE).translate(0, -0.05, 0);
@@ -133,7 +156,7 @@ function boundsOf(geometry) {
 }
 
 async function main() {
-  const models = { ball, duck, fish, floor };
+  const models = { ball, duck, fish, floor, box, cylinder, cone, torus, capsule };
   const catalog = {};
   mkdirSync(join(ROOT, 'public/models'), { recursive: true });
   mkdirSync(join(ROOT, 'src/engine'), { recursive: true });

@@ -92,6 +92,8 @@ export const objectSchema = z.object({
   rotation: vec3.default([0, 0, 0]),
   scale: z.tuple([z.number().positive().max(1000), z.number().positive().max(1000), z.number().positive().max(1000)]).default([1, 1, 1]),
   color: color.default('#ffffff'),
+  /** Hidden objects are not drawn; they still animate. (Added with a default: older documents read as shown.) */
+  hidden: z.boolean().default(false),
 }).superRefine((object, context) => {
   if (object.model === CUSTOM_MODEL && !object.custom) {
     context.addIssue({ code: 'custom', path: ['custom'], message: 'a custom model needs its hash, file name and box', input: undefined });

@@ -12,11 +12,13 @@ export function sceneFileName(doc: SceneDoc): string {
   return `${stem || 'Untitled'}.sway.json`;
 }
 
-export function downloadScene(doc: SceneDoc): void {
+/** Downloads the scene as a file; returns the file's name. */
+export function downloadScene(doc: SceneDoc): string {
   const url = URL.createObjectURL(new Blob([serializeScene(doc)], { type: 'application/json' }));
   const link = document.createElement('a');
   link.href = url;
   link.download = sceneFileName(doc);
   link.click();
   setTimeout(() => URL.revokeObjectURL(url), 0);
+  return link.download;
 }

@@ -22,6 +22,7 @@ export function addCustomObject(doc: SceneDoc, custom: CustomModel, name: string
     rotation: [0, 0, 0] as [number, number, number],
     scale: [1, 1, 1] as [number, number, number],
     color: '#ffffff',
+    hidden: false,
   };
   return { doc: { ...doc, objects: [...doc.objects, object] }, objectId };
 }

@@ -1,6 +1,6 @@
 // Document edits of objects, groups, tracks and the scene's settings (clip edits are in
 // edits.ts); pure (doc, args) → doc, returning the same document when nothing changes.
-import type { SceneDoc } from '../engine/schema';
+import { LIMITS, SCENE_FORMAT, SCENE_VERSION, type SceneDoc } from '../engine/schema';
 import { freshId } from './edits';
 
 export function renameObject(doc: SceneDoc, objectId: string, name: string): SceneDoc {
@@ -33,6 +33,34 @@ export function deleteTrack(doc: SceneDoc, trackId: string): SceneDoc {
 }
 
 export const MAX_SCENE_SECONDS = 3600;
+
+export function renameScene(doc: SceneDoc, name: string): SceneDoc {
+  const trimmed = name.trim().slice(0, LIMITS.nameLength);
+  if (!trimmed || trimmed === doc.name) return doc;
+  return { ...doc, name: trimmed };
+}
+
+/** A new, empty scene: a floor, the default settings, nothing else. */
+export function emptyScene(name = 'Untitled'): SceneDoc {
+  return {
+    format: SCENE_FORMAT,
+    version: SCENE_VERSION,
+    name,
+    settings: { fps: 30, duration: 4 },
+    objects: [{ id: 'floor', name: 'Floor', model: 'floor', position: [0, 0, 0], rotation: [0, 0, 0], scale: [1, 1, 1], color: '#d9d4c7', hidden: false }],
+    groups: [],
+    paths: [],
+    graphs: [],
+    tracks: [],
+  };
+}
+
+/** The end of the last clip, in seconds (0 without clips). */
+export function lastClipEnd(doc: SceneDoc): number {
+  let end = 0;
+  for (const track of doc.tracks) for (const clip of track.clips) end = Math.max(end, clip.start + clip.duration);
+  return end;
+}
 
 export function setSceneDuration(doc: SceneDoc, seconds: number): SceneDoc {
   if (!Number.isFinite(seconds) || seconds <= 0 || seconds > MAX_SCENE_SECONDS || seconds === doc.settings.duration) return doc;

@@ -17,55 +17,68 @@ export interface LoadReport {
 
 export type Edit = (doc: SceneDoc) => SceneDoc;
 
+/** One undo step: the document before it, and what the step did ("move clip"). */
+export interface HistoryEntry {
+  doc: SceneDoc;
+  label: string;
+}
+
+const DEFAULT_LABEL = 'edit';
+
 export interface SceneState {
   doc: SceneDoc;
-  past: SceneDoc[];
-  future: SceneDoc[];
+  /** Steps to undo, oldest first; each holds the document before it. */
+  past: HistoryEntry[];
+  /** Steps to redo, next first; each holds the document after it. */
+  future: HistoryEntry[];
   /** The document when the running gesture began; null outside gestures. */
   gestureBase: SceneDoc | null;
+  gestureLabel: string;
   loadReport: LoadReport | null;
-  /** Applies a document edit as one undo step. */
-  apply(edit: Edit): void;
+  /** Applies a document edit as one undo step named `label`. */
+  apply(edit: Edit, label?: string): void;
   /** Starts a gesture; `preview` then shows edits of the document as it was at this moment. */
-  beginGesture(): void;
+  beginGesture(label?: string): void;
   preview(edit: Edit): void;
   /** Ends the gesture: its last preview becomes one undo step (none if nothing changed). */
   commitGesture(): void;
   cancelGesture(): void;
-  undo(): void;
-  redo(): void;
+  /** Undoes one step; returns its label, or null when there was none. */
+  undo(): string | null;
+  redo(): string | null;
   /** Reads an untrusted document; on any error the current scene stays as it was. */
   load(input: unknown, source: string): boolean;
   dismissReport(): void;
 }
 
-const pushed = (past: SceneDoc[], doc: SceneDoc) => [...past.slice(-HISTORY_LIMIT + 1), doc];
+const pushed = (past: HistoryEntry[], doc: SceneDoc, label: string) => [...past.slice(-HISTORY_LIMIT + 1), { doc, label }];
 
 export const useScene = create<SceneState>()((set, get) => ({
   doc: loadDemoScene(),
   past: [],
   future: [],
   gestureBase: null,
+  gestureLabel: DEFAULT_LABEL,
   loadReport: null,
-  apply(edit) {
+  apply(edit, label = DEFAULT_LABEL) {
     get().commitGesture();
     const { doc, past } = get();
     const next = edit(doc);
     if (next === doc) return;
-    set({ doc: next, past: pushed(past, doc), future: [] });
+    set({ doc: next, past: pushed(past, doc, label), future: [] });
   },
-  beginGesture() {
-    if (!get().gestureBase) set({ gestureBase: get().doc });
+  beginGesture(label = DEFAULT_LABEL) {
+    if (!get().gestureBase) set({ gestureBase: get().doc, gestureLabel: label });
   },
   preview(edit) {
     const { gestureBase } = get();
     if (gestureBase) set({ doc: edit(gestureBase) });
   },
   commitGesture() {
-    const { gestureBase, doc, past } = get();
+    const { gestureBase, gestureLabel, doc, past } = get();
     if (!gestureBase) return;
     if (doc === gestureBase) set({ gestureBase: null });
-    else set({ gestureBase: null, past: pushed(past, gestureBase), future: [] });
+    else set({ gestureBase: null, past: pushed(past, gestureBase, gestureLabel), future: [] });
   },
   cancelGesture() {
     const { gestureBase } = get();
@@ -75,15 +88,17 @@ export const useScene = create<SceneState>()((set, get) => ({
     get().commitGesture();
     const { doc, past, future } = get();
     const previous = past[past.length - 1];
-    if (!previous) return;
-    set({ doc: previous, past: past.slice(0, -1), future: [doc, ...future] });
+    if (!previous) return null;
+    set({ doc: previous.doc, past: past.slice(0, -1), future: [{ doc, label: previous.label }, ...future] });
+    return previous.label;
   },
   redo() {
     get().commitGesture();
     const { doc, past, future } = get();
     const next = future[0];
-    if (!next) return;
-    set({ doc: next, past: [...past, doc], future: future.slice(1) });
+    if (!next) return null;
+    set({ doc: next.doc, past: [...past, { doc, label: next.label }], future: future.slice(1) });
+    return next.label;
   },
   load(input, source) {
     const result = parseScene(input);
@@ -95,7 +110,7 @@ export const useScene = create<SceneState>()((set, get) => ({
     const { doc, past } = get();
     set({
       doc: result.doc,
-      past: pushed(past, doc),
+      past: pushed(past, doc, `open ${source}`),
       future: [],
       loadReport: result.warnings.length ? { source, errors: [], warnings: result.warnings } : null,
     });

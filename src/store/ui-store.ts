@@ -4,8 +4,17 @@ import { create } from 'zustand';
 import type { ClipboardEntry } from './edits';
 
 export const MIN_ZOOM = 20;
-export const MAX_ZOOM = 600;
+/** Up to 80 px a frame at 30 fps, so a double-click can fit even a few frames' clip. */
+export const MAX_ZOOM = 2400;
 const STATUS_SECONDS = 6;
+
+/** A time that a zoom keeps in place: `time` stays `offset` px from the timeline body's left edge. */
+export interface ZoomAnchor {
+  time: number;
+  offset: number;
+}
+
+export type GizmoMode = 'translate' | 'rotate' | 'scale';
 
 export interface UiState {
   /** Selected objects (several, for grouping); the first is the one the inspector shows. */
@@ -13,6 +22,14 @@ export interface UiState {
   selectedClipIds: string[];
   /** Timeline zoom, pixels per second. */
   zoom: number;
+  /** Where the timeline scrolls to after the last zoom; consumed by the timeline once laid out. */
+  zoomAnchor: ZoomAnchor | null;
+  /** Whether the keyboard shortcuts panel is open. */
+  showShortcuts: boolean;
+  /** What the viewport's gizmo does to the selected object. */
+  gizmoMode: GizmoMode;
+  setGizmoMode(mode: GizmoMode): void;
+  setShowShortcuts(show: boolean): void;
   collapsedRows: Record<string, true>;
   clipboard: ClipboardEntry[];
   /** A short message about the last refused or notable action, shown in the timeline. */
@@ -21,19 +38,33 @@ export interface UiState {
   showLattice: boolean;
   setShowLattice(show: boolean): void;
   selectObject(id: string | null, additive?: boolean): void;
+  /** Selected clips; the first is the active one, which the inspector shows. */
   selectClips(ids: string[], additive?: boolean): void;
-  setZoom(zoom: number): void;
+  /** Makes a selected clip the active one without changing the selection. */
+  activateClip(id: string): void;
+  setZoom(zoom: number, anchor?: ZoomAnchor): void;
   toggleRow(rowId: string): void;
   setClipboard(entries: ClipboardEntry[]): void;
   setStatus(status: string | null): void;
 }
 
 const toggled = (list: string[], id: string) => (list.includes(id) ? list.filter((x) => x !== id) : [...list, id]);
+// A clip shift-clicked into the selection becomes the active one, as in After Effects and Blender.
+const toggledToFront = (list: string[], id: string) => (list.includes(id) ? list.filter((x) => x !== id) : [id, ...list]);
 
 export const useUi = create<UiState>()((set, get) => ({
   selectedObjectIds: [],
   selectedClipIds: [],
   zoom: 120,
+  zoomAnchor: null,
+  showShortcuts: false,
+  gizmoMode: 'translate',
+  setGizmoMode(gizmoMode) {
+    set({ gizmoMode });
+  },
+  setShowShortcuts(showShortcuts) {
+    set({ showShortcuts });
+  },
   collapsedRows: {},
   clipboard: [],
   status: null,
@@ -48,10 +79,18 @@ export const useUi = create<UiState>()((set, get) => ({
   },
   selectClips(ids, additive = false) {
     if (!additive) set({ selectedClipIds: ids });
-    else set({ selectedClipIds: ids.reduce(toggled, get().selectedClipIds) });
+    else set({ selectedClipIds: ids.reduce(toggledToFront, get().selectedClipIds) });
   },
-  setZoom(zoom) {
-    set({ zoom: Math.min(MAX_ZOOM, Math.max(MIN_ZOOM, zoom)) });
+  activateClip(id) {
+    const { selectedClipIds } = get();
+    if (selectedClipIds[0] === id || !selectedClipIds.includes(id)) return;
+    set({ selectedClipIds: [id, ...selectedClipIds.filter((x) => x !== id)] });
+  },
+  setZoom(zoom, anchor) {
+    const next = Math.min(MAX_ZOOM, Math.max(MIN_ZOOM, zoom));
+    // An unchanged zoom lays nothing out, so it leaves no anchor waiting (except a fit's, which scrolls).
+    if (next === get().zoom && !anchor) return;
+    set({ zoom: next, zoomAnchor: anchor ?? null });
   },
   toggleRow(rowId) {
     const collapsed = { ...get().collapsedRows };

@@ -1,14 +1,16 @@
 import { useEffect } from 'react';
-import { useScene } from '../store/scene-store';
+import { redoStep, undoStep } from './history-commands';
 import { LoadReport } from './panels/LoadReport';
 import { Outliner } from './panels/Outliner';
-import { openSceneFile, TopBar } from './panels/TopBar';
+import { openSceneFile, saveScene, TopBar } from './panels/TopBar';
 import { TabConflict } from './panels/TabConflict';
+import { ShortcutsPanel } from './panels/ShortcutsPanel';
 import { ToastView } from './panels/ToastView';
 import { useSessionKeys } from './session/useSessionKeys';
 import { Inspector } from './inspector/Inspector';
 import { LibraryPanel } from './library/LibraryPanel';
 import { Timeline } from './timeline/Timeline';
+import { watchSceneEnd } from './timeline/scene-end';
 import { Viewport } from './viewport/Viewport';
 
 export function App() {
@@ -17,8 +19,9 @@ export function App() {
     const onKey = (event: KeyboardEvent) => {
       if (!(event.ctrlKey || event.metaKey) || (event.target as HTMLElement | null)?.closest('input[type="text"], textarea')) return;
       const key = event.key.toLowerCase();
-      if (key === 'z' && !event.shiftKey) useScene.getState().undo();
-      else if ((key === 'z' && event.shiftKey) || key === 'y') useScene.getState().redo();
+      if (key === 'z' && !event.shiftKey) undoStep();
+      else if ((key === 'z' && event.shiftKey) || key === 'y') redoStep();
+      else if (key === 's' && !event.shiftKey) saveScene();
       else return;
       event.preventDefault();
     };
@@ -30,10 +33,12 @@ export function App() {
       event.preventDefault();
       void openSceneFile(file);
     };
+    const stopWatching = watchSceneEnd();
     window.addEventListener('keydown', onKey);
     window.addEventListener('dragover', onDragOver);
     window.addEventListener('drop', onDrop);
     return () => {
+      stopWatching();
       window.removeEventListener('keydown', onKey);
       window.removeEventListener('dragover', onDragOver);
       window.removeEventListener('drop', onDrop);
@@ -55,6 +60,7 @@ export function App() {
       <LoadReport />
       <ToastView />
       <TabConflict />
+      <ShortcutsPanel />
     </div>
   );
 }

@@ -73,9 +73,10 @@ export async function waitForColour(page: Page, colour: ColourClass, minimum = 2
 
 /** The timeline lane's left edge (time 0) in page pixels and its zoom (pixels per second). */
 export async function laneGeometry(page: Page): Promise<{ left: number; zoom: number }> {
+  // The ruler scrolls with the lanes (only its corner stays), so its left edge is time 0's less the header.
   const ruler = (await page.getByRole('slider', { name: 'Time' }).boundingBox())!;
-  const zoom = Number(await page.getByRole('slider', { name: 'Zoom' }).inputValue());
-  return { left: ruler.x + 210 - (await page.locator('.tl-body').evaluate((el) => el.scrollLeft)), zoom };
+  const zoom = Number(await page.locator('.tl-body').getAttribute('data-zoom'));
+  return { left: ruler.x + 210, zoom };
 }
 
 /** Scrubs to `seconds` (a whole frame at `fps`) by clicking the timeline's ruler there, as a person does. */

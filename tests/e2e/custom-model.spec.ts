@@ -89,7 +89,7 @@ test('drop a .glb: a new object with its lattice appears, takes a clip, and surv
   // The model is kept in this browser: after a reload it is drawn again, not as a placeholder.
   await page.waitForTimeout(700); // the autosave's debounce
   await page.reload();
-  await expect(objectsPanel(page).getByRole('button', { name: /Crate/ })).toBeVisible();
+  await expect(objectsPanel(page).getByRole('button', { name: /^Crate/ })).toBeVisible();
   await waitForColour(page, 'red');
   await setTime(page, 0);
   expect(await greenPixels(page)).toBeGreaterThan(rest * 0.8);
@@ -120,5 +120,5 @@ test('a broken model file is refused with a message and the scene stays', async 
   await page.getByRole('menuitem', { name: 'Add model…' }).click();
   await (await chooser).setFiles({ name: 'notes.gltf', mimeType: 'model/gltf+json', buffer: Buffer.from('not a model') });
   await expect(page.getByRole('alert')).toContainText('neither a binary glTF (.glb) nor a glTF JSON (.gltf) file');
-  await expect(objectsPanel(page).getByRole('button')).toHaveCount(3);
+  await expect(objectsPanel(page).getByRole('listitem')).toHaveCount(3);
 });

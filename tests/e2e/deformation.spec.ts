@@ -25,7 +25,7 @@ const stretchScene = {
 test('a scale clip deforms the ball on screen through the lattice, keeping its bottom on the floor', async ({ page }) => {
   await openApp(page);
   await openFile(page, 'stretch.json', JSON.stringify(stretchScene));
-  await expect(page.getByText('Stretch', { exact: true })).toBeVisible();
+  await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue('Stretch');
 
   await setTime(page, 0);
   const rest = await findColour(page, 'red');
@@ -51,7 +51,7 @@ test('the selected object shows its 4×4×4 lattice, which follows the deformati
   await openFile(page, 'stretch.json', JSON.stringify(stretchScene));
   await setTime(page, 0);
   expect((await amberPixels(page)).count).toBe(0);
-  await page.getByRole('complementary', { name: 'Objects' }).getByRole('button', { name: /Ball/ }).click();
+  await page.getByRole('complementary', { name: 'Objects' }).getByRole('button', { name: /^Ball/ }).click();
   await setTime(page, 0);
   const rest = await amberPixels(page);
   expect(rest.count).toBeGreaterThan(100);

@@ -14,7 +14,7 @@ test('a file with a broken clip loads the rest, names what was dropped, and undo
   const report = page.getByRole('status').filter({ hasText: 'Opened' });
   await expect(report).toContainText('Opened “broken.json” with 1 repair.');
   await expect(report).toContainText('tracks[0].clips[0].duration: expected a positive number, got -3; dropped clip "ball-path-1"');
-  await expect(page.getByText('Broken', { exact: true })).toBeVisible();
+  await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue('Broken');
   // Without its motion path the ball stays where it stands: far from where the demo had it at 1 s.
   const withoutPath = await findColour(page, 'red');
   expect(Math.abs(withoutPath.x - before.x)).toBeGreaterThan(20);
@@ -22,7 +22,7 @@ test('a file with a broken clip loads the rest, names what was dropped, and undo
   // A partial load is one undo step.
   await page.getByRole('button', { name: 'Dismiss' }).click();
   await page.getByRole('button', { name: 'Undo' }).click();
-  await expect(page.getByText('Bouncing ball')).toBeVisible();
+  await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue(/Bouncing ball/);
   await setTime(page, 1);
   const back = await findColour(page, 'red');
   expect(Math.abs(back.x - before.x)).toBeLessThan(2);
@@ -33,7 +33,7 @@ test('text that is not a scene is refused whole and leaves the scene untouched',
   await openFile(page, 'notes.json', '{"format": "sway-scene", "version": 1, "objects": [ oops');
   await expect(page.getByRole('alert')).toContainText('Could not open “notes.json”. Your scene was not changed.');
   await expect(page.getByRole('alert')).toContainText('is not valid JSON');
-  await expect(page.getByText('Bouncing ball')).toBeVisible();
+  await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue(/Bouncing ball/);
   await page.getByRole('button', { name: 'Dismiss' }).click();
   await expect(page.getByRole('alert')).toHaveCount(0);
 });
@@ -45,12 +45,12 @@ test('a valid file replaces the scene, and undo brings the old one back', async 
   moved.objects = moved.objects.filter((o: { id: string }) => o.id !== 'fish');
   moved.tracks = moved.tracks.filter((t: { target: { id: string } }) => t.target.id !== 'fish');
   await openFile(page, 'ball-only.json', JSON.stringify(moved));
-  await expect(page.getByText('Ball only')).toBeVisible();
-  await expect(page.getByRole('complementary', { name: 'Objects' }).getByRole('button', { name: /Fish/ })).toHaveCount(0);
+  await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue(/Ball only/);
+  await expect(page.getByRole('complementary', { name: 'Objects' }).getByRole('button', { name: /^Fish/ })).toHaveCount(0);
 
   await page.getByRole('button', { name: 'Undo' }).click();
-  await expect(page.getByText('Bouncing ball')).toBeVisible();
-  await expect(page.getByRole('complementary', { name: 'Objects' }).getByRole('button', { name: /Fish/ })).toHaveCount(1);
+  await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue(/Bouncing ball/);
+  await expect(page.getByRole('complementary', { name: 'Objects' }).getByRole('button', { name: /^Fish/ })).toHaveCount(1);
 });
 
 test('a huge file is refused before it is read; objects with an unknown model or a wrong type are dropped by path', async ({ page }) => {
@@ -64,10 +64,10 @@ test('a huge file is refused before it is read; objects with an unknown model or
   bad.objects[2].position = [0, 'high', 0];
   await openFile(page, 'bad-objects.json', JSON.stringify(bad));
   const report = page.getByRole('status').filter({ hasText: 'Opened' });
-  await expect(report).toContainText('objects[1].model: expected "ball" or "duck" or "fish" or "floor" or "custom", got "teapot"; dropped object "ball"');
+  await expect(report).toContainText('objects[1].model: expected "ball" or "duck" or "fish" or "floor" or "box" or "cylinder" or "cone" or "torus" or "capsule" or "custom", got "teapot"; dropped object "ball"');
   await expect(report).toContainText('objects[2].position[1]: expected a number, got "high"; dropped object "fish"');
   await expect(report).toContainText('tracks[0].target.id: no object "ball" in this scene; dropped track "ball-path"');
   const objects = page.getByRole('complementary', { name: 'Objects' });
-  await expect(objects.getByRole('button', { name: /Floor/ })).toHaveCount(1);
-  await expect(objects.getByRole('button', { name: /Ball|Fish/ })).toHaveCount(0);
+  await expect(objects.getByRole('button', { name: /^Floor/ })).toHaveCount(1);
+  await expect(objects.getByRole('button', { name: /^(Ball|Fish)/ })).toHaveCount(0);
 });

@@ -51,7 +51,7 @@ test('Copy link (Ctrl+Shift+C) → the link in a new page draws the same frame',
 
   const other = await context.newPage();
   await openApp(other, url);
-  await expect(other.getByText('Bouncing ball')).toBeVisible();
+  await expect(other.getByRole('textbox', { name: 'Scene name' })).toHaveValue(/Bouncing ball/);
   await expect(other).toHaveURL(/\/$/); // the link leaves the address bar once read
   await setTime(other, 1);
   await nextFrames(other, 3);
@@ -70,7 +70,7 @@ test('a cut or changed link says what is wrong, and the scene stays', async ({ p
   await page.goto(url.slice(0, -40));
   await expect(page.getByRole('alert')).toContainText('Could not open “the link”. Your scene was not changed.');
   await expect(page.getByRole('alert')).toContainText('(link): is cut short');
-  await expect(page.getByText('Bouncing ball')).toBeVisible();
+  await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue(/Bouncing ball/);
 
   await page.goto(url.replace('#scene=', '#scene=%25'));
   await expect(page.getByRole('alert')).toContainText('which a Sway link never contains');
@@ -79,7 +79,7 @@ test('a cut or changed link says what is wrong, and the scene stays', async ({ p
 test('reload brings the autosaved scene back, without the undo history', async ({ page }) => {
   await openApp(page);
   await openFile(page, 'ball-only.json', ballOnly());
-  await expect(page.getByText('Ball only')).toBeVisible();
+  await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue(/Ball only/);
   await expect(page.getByRole('button', { name: 'Undo' })).toBeEnabled();
   // The menu lists it once it is kept.
   await page.getByRole('button', { name: 'Scene ▾' }).click();
@@ -88,8 +88,8 @@ test('reload brings the autosaved scene back, without the undo history', async (
 
   await page.reload();
   await page.waitForFunction(() => performance.getEntriesByName('sway:scene-ready').length > 0);
-  await expect(page.getByText('Ball only')).toBeVisible();
-  await expect(objectsPanel(page).getByRole('button', { name: /Fish/ })).toHaveCount(0);
+  await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue(/Ball only/);
+  await expect(objectsPanel(page).getByRole('button', { name: /^Fish/ })).toHaveCount(0);
   await expect(page.getByRole('button', { name: 'Undo' })).toBeDisabled();
   const ready = await page.evaluate(() => (performance.getEntriesByName('sway:scene-ready')[0] as PerformanceMark).detail as { source: string; ms: number; sinceNavigation: number });
   expect(ready.source).toBe('autosave');
@@ -99,8 +99,8 @@ test('reload brings the autosaved scene back, without the undo history', async (
   await page.getByRole('button', { name: 'Scene ▾' }).click();
   await expect(page.getByRole('menuitem', { name: /Ball only/ })).toBeDisabled();
   await page.getByRole('menuitem', { name: /Bouncing ball/ }).click();
-  await expect(page.getByText('Bouncing ball')).toBeVisible();
-  await expect(objectsPanel(page).getByRole('button', { name: /Fish/ })).toHaveCount(1);
+  await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue(/Bouncing ball/);
+  await expect(objectsPanel(page).getByRole('button', { name: /^Fish/ })).toHaveCount(1);
 });
 
 test('a second tab on the same scene warns, and can take it over', async ({ page, context }) => {
@@ -112,7 +112,7 @@ test('a second tab on the same scene warns, and can take it over', async ({ page
 
   const second = await context.newPage();
   await openApp(second);
-  await expect(second.getByText('Ball only')).toBeVisible();
+  await expect(second.getByRole('textbox', { name: 'Scene name' })).toHaveValue(/Ball only/);
   const warning = second.getByRole('alertdialog', { name: 'Scene open in another tab' });
   await expect(warning).toContainText('This scene is open in another tab.');
   await warning.getByRole('button', { name: 'Edit it here instead' }).click();
@@ -126,7 +126,7 @@ test('a decompression bomb link is refused in a fraction of a second', async ({ 
   const bomb = '#scene=' + Buffer.from(zlibSync(new Uint8Array(64 * 1024 * 1024), { level: 9 })).toString('base64url');
   await page.goto('/' + bomb);
   await expect(page.getByRole('alert')).toContainText('inflates to more than the 8 MB a scene may be');
-  await expect(page.getByText('Bouncing ball')).toBeVisible();
+  await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue(/Bouncing ball/);
   const read = await page.evaluate(() => (performance.getEntriesByName('sway:link-read')[0] as PerformanceMark).detail as { ok: boolean; ms: number });
   expect(read.ok).toBe(false);
   // Inflating the 8 MB takes ~50 ms in Node (the unit test holds it under 500 ms); headless
@@ -143,5 +143,5 @@ test('Save writes “<scene name>.sway.json”, which Open… reads back', async
   expect(file.suggestedFilename()).toBe('Bouncing ball (paper Figure 2 e–h).sway.json');
   const text = await (await file.createReadStream()).toArray().then((chunks) => Buffer.concat(chunks).toString('utf8'));
   await openFile(page, file.suggestedFilename(), text.replace('Bouncing ball (paper Figure 2 e–h)', 'Saved and opened'));
-  await expect(page.getByText('Saved and opened')).toBeVisible();
+  await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue(/Saved and opened/);
 });

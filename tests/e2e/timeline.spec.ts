@@ -111,7 +111,7 @@ test('the + menu adds clips, rows rename, collapse and mute, and groups animate 
   await row(page, 'Fish').locator('.row-name').dblclick();
   await page.getByLabel('Rename Fish').fill('Nemo');
   await page.keyboard.press('Enter');
-  await expect(page.getByRole('button', { name: /Nemo/ }).first()).toBeVisible();
+  await expect(page.getByRole('button', { name: /^Nemo/ }).first()).toBeVisible();
   await expect(row(page, 'Nemo')).toHaveCount(1);
 
   await page.getByRole('button', { name: 'Collapse Nemo' }).click();
@@ -130,8 +130,8 @@ test('the + menu adds clips, rows rename, collapse and mute, and groups animate 
   // Group ball and fish; a Scale clip on the group grows both.
   await page.getByRole('button', { name: 'Mute Motion Path track of Ball' }).click();
   const objects = page.getByRole('complementary', { name: 'Objects' });
-  await objects.getByRole('button', { name: /Ball/ }).click();
-  await objects.getByRole('button', { name: /Nemo/ }).click({ modifiers: ['Shift'] });
+  await objects.getByRole('button', { name: /^Ball/ }).click();
+  await objects.getByRole('button', { name: /^Nemo/ }).click({ modifiers: ['Shift'] });
   await page.getByRole('button', { name: 'Group', exact: true }).click();
   await expect(row(page, 'Group 1')).toHaveCount(1);
   await setTime(page, 0);

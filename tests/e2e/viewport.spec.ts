@@ -3,7 +3,7 @@ import { findColour, nextFrames, openApp, setTime } from './canvas';
 
 test('the demo opens on the bouncing ball, and setting the time moves it along its path', async ({ page }) => {
   await openApp(page);
-  await expect(page.getByText('Bouncing ball')).toBeVisible();
+  await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue(/Bouncing ball/);
 
   await setTime(page, 0.5);
   await expect(page.getByRole('status', { name: 'Current time' })).toContainText('0.50 s · frame 15');
@@ -48,7 +48,7 @@ test('clicking the ball selects it, clicking empty sky clears the selection', as
   const box = (await canvas.boundingBox())!;
   await page.mouse.click(box.x + ball.x, box.y + ball.y);
   await expect(page.getByTestId('selection')).toHaveText('Selected: Ball');
-  await expect(page.getByRole('complementary', { name: 'Objects' }).getByRole('button', { name: /Ball/ })).toHaveAttribute('aria-pressed', 'true');
+  await expect(page.getByRole('complementary', { name: 'Objects' }).getByRole('button', { name: /^Ball/ })).toHaveAttribute('aria-pressed', 'true');
 
   await page.mouse.click(box.x + box.width - 20, box.y + 20);
   await expect(page.getByTestId('selection')).toHaveText('Nothing selected');

@@ -20,8 +20,8 @@ function loadGlb(file: string): Promise<THREE.Group> {
 }
 
 describe('model catalog', () => {
-  it('lists exactly ball, duck, fish, floor', () => {
-    expect(Object.keys(catalog)).toEqual(['ball', 'duck', 'fish', 'floor']);
+  it('lists exactly the bundled models and the Add menu primitives', () => {
+    expect(Object.keys(catalog)).toEqual(['ball', 'duck', 'fish', 'floor', 'box', 'cylinder', 'cone', 'torus', 'capsule']);
   });
 });
 

@@ -98,7 +98,7 @@ describe('an element that cannot be repaired is dropped, with a warning naming i
 
   it('names the path and what was expected for wrong types', () => {
     expect(warningsOf(rawScene({ objects: [object('a', 'duck', { name: 5 })] }))).toEqual(['objects[0].name: expected text, got 5; dropped object "a"']);
-    expect(warningsOf(rawScene({ objects: [object('a', 'teapot')] }))).toEqual([expect.stringMatching(/^objects\[0\]\.model: expected "ball" or "duck" or "fish" or "floor" or "custom", got "teapot"; dropped object "a"$/)]);
+    expect(warningsOf(rawScene({ objects: [object('a', 'teapot')] }))).toEqual([expect.stringMatching(/^objects\[0\]\.model: expected "ball" or "duck" or "fish" or "floor" or .* or "custom", got "teapot"; dropped object "a"$/)]);
     expect(warningsOf(rawScene({ objects: [object('a', 'duck', { color: 'red' })] }))).toEqual([expect.stringMatching(/^objects\[0\]\.color: .*"#ff8800".*got "red"; dropped object "a"$/)]);
     expect(warningsOf(rawScene({ objects: [object('a', 'duck', { color: 'red', name: 5 })] }))).toEqual([expect.stringMatching(/^objects\[0\]\.name: .* \(and 1 more problem\); dropped object "a"$/)]);
   });
@@ -330,7 +330,9 @@ describe('a saved version-1 file (tests/unit/fixtures/version-1-saved.sway.json)
     const text = readFileSync(new URL('./fixtures/version-1-saved.sway.json', import.meta.url), 'utf8');
     const { doc, warnings } = accepted(text);
     expect(warnings).toEqual([]);
-    expect(doc).toEqual(JSON.parse(text));
+    // `hidden` came later, with a default: a file from before reads with every object shown.
+    const saved = JSON.parse(text) as { objects: Record<string, unknown>[] };
+    expect(doc).toEqual({ ...saved, objects: saved.objects.map((o) => ({ ...o, hidden: false })) });
   });
 });
 

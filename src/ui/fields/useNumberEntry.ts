@@ -1,5 +1,6 @@
 // Typed number entry: the text is free while typing and commits on Enter or blur. Text that is
-// not a finite number in range applies nothing and leaves an error until Escape or a valid value.
+// not a finite number in range applies nothing and leaves an error until Escape or a valid value;
+// leaving the field puts the last good value back in it, the error staying to say why.
 import { useState, type ChangeEvent, type KeyboardEvent } from 'react';
 import { formatNumber, parseNumber, rangeMessage, type Range } from './ranges';
 
@@ -19,7 +20,11 @@ export interface NumberEntry {
   };
 }
 
-export function useNumberEntry(value: number, range: Range, onCommit: CommitNumber): NumberEntry {
+/** What a field shows when the clips it edits disagree (After Effects and Blender show a dash). */
+export const MIXED = '—';
+
+/** `mixed`: the edited clips differ here; the field shows MIXED and any valid number applies. */
+export function useNumberEntry(value: number, range: Range, onCommit: CommitNumber, mixed = false): NumberEntry {
   const [draft, setDraft] = useState<string | null>(null);
   const [error, setError] = useState<string | null>(null);
 
@@ -27,17 +32,16 @@ export function useNumberEntry(value: number, range: Range, onCommit: CommitNumb
     setDraft(null);
     setError(null);
   };
-  const commit = () => {
+  const commit = (leaving: boolean) => {
     if (draft === null) return;
     const parsed = parseNumber(draft);
-    if (parsed === null || parsed < range.min || parsed > range.max) {
-      setError(rangeMessage(range));
-      return;
-    }
-    // The same value needs no edit (and no empty undo step).
-    const refusal = parsed === value ? null : onCommit(parsed);
-    if (typeof refusal === 'string') setError(refusal);
-    else reset();
+    const refusal = parsed === null || parsed < range.min || parsed > range.max
+      ? rangeMessage(range)
+      // The same value needs no edit (and no empty undo step).
+      : parsed === value && !mixed ? null : onCommit(parsed);
+    if (typeof refusal !== 'string') return reset();
+    setError(refusal);
+    if (leaving) setDraft(null);
   };
 
   return {
@@ -45,12 +49,12 @@ export function useNumberEntry(value: number, range: Range, onCommit: CommitNumb
     inputProps: {
       type: 'text',
       inputMode: 'decimal',
-      value: draft ?? formatNumber(value),
+      value: draft ?? (mixed ? MIXED : formatNumber(value)),
       'aria-invalid': error ? true : undefined,
       onChange: (event) => setDraft(event.currentTarget.value),
-      onBlur: commit,
+      onBlur: () => commit(true),
       onKeyDown: (event) => {
-        if (event.key === 'Enter') commit();
+        if (event.key === 'Enter') commit(false);
         else if (event.key === 'Escape') reset();
       },
     },

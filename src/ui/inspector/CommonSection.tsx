@@ -4,9 +4,8 @@ import { useMemo } from 'react';
 import type { ResolvedCluster } from '../../engine/cluster';
 import { easedCurvePoints } from '../../engine/curve';
 import type { Clip, EasingMode } from '../../engine/schema';
-import { setClipDirection, setClipEasing } from '../../store/edits';
+import { isMixed, patchClipsEasing, setClipsDirection } from '../../store/multi-clip-edits';
 import { useScene } from '../../store/scene-store';
-import { patchEasing } from './clip-edits';
 import { CurvePlot } from './CurvePlot';
 import { Section, SelectField, SliderField, type Option } from './ParamFields';
 import { SPEED_RANGE } from '../fields/ranges';
@@ -28,9 +27,14 @@ export function exposedSpeeds(mode: EasingMode): { start: boolean; end: boolean 
   return { start: mode === 'slowOut' || mode === 'none', end: mode === 'slowIn' || mode === 'none' };
 }
 
-export function CommonSection({ clip, cluster }: { clip: Clip; cluster: ResolvedCluster }) {
+/** `clips`: the clips being edited, the active one first (its values are the ones shown). */
+export function CommonSection({ clips, cluster }: { clips: readonly Clip[]; cluster: ResolvedCluster }) {
+  const clip = clips[0]!;
   const clipId = clip.id;
+  const ids = clips.map((c) => c.id);
   const { easing } = clip;
+  const mixed = (read: (c: Clip) => unknown) => isMixed(clips.map(read));
+  const subject = clips.length > 1 ? ` of ${clips.length} clips` : '';
   // A custom cluster's curve is used as the node graph defines it; Easing only rewrites presets'.
   const points = useMemo(() => (cluster.custom ? [...cluster.curve] : easedCurvePoints(cluster.curve, easing)), [cluster, easing]);
   const speeds = exposedSpeeds(easing.mode);
@@ -45,8 +49,8 @@ export function CommonSection({ clip, cluster }: { clip: Clip; cluster: Resolved
             <button
               key={value}
               type="button"
-              aria-pressed={clip.direction === value}
-              onClick={() => apply((doc) => setClipDirection(doc, clipId, value))}
+              aria-pressed={!mixed((c) => c.direction) && clip.direction === value}
+              onClick={() => apply((doc) => setClipsDirection(doc, ids, value), `change Clip Direction${subject}`)}
             >
               {label}
             </button>
@@ -56,9 +60,10 @@ export function CommonSection({ clip, cluster }: { clip: Clip; cluster: Resolved
       <SelectField
         label="Easing"
         value={easing.mode}
+        mixed={mixed((c) => c.easing.mode)}
         options={EASING_OPTIONS}
         disabled={cluster.custom}
-        onChange={(mode) => apply((doc) => setClipEasing(doc, clipId, { ...easing, mode }))}
+        onChange={(mode) => apply((doc) => patchClipsEasing(doc, ids, { mode }), `change Easing${subject}`)}
       />
       {cluster.custom ? (
         <p className="hint">This track&apos;s node graph defines its own curve; Easing does not change it.</p>
@@ -68,20 +73,24 @@ export function CommonSection({ clip, cluster }: { clip: Clip; cluster: Resolved
             <SliderField
               label="Start Speed"
               value={easing.startSpeed}
+              mixed={mixed((c) => c.easing.startSpeed)}
               range={SPEED_RANGE}
               step={0.05}
               unit="×"
-              edit={(doc, startSpeed) => patchEasing(doc, clipId, { startSpeed })}
+              stepLabel={`change Start Speed${subject}`}
+              edit={(doc, startSpeed) => patchClipsEasing(doc, ids, { startSpeed })}
             />
           )}
           {speeds.end && (
             <SliderField
               label="End Speed"
               value={easing.endSpeed}
+              mixed={mixed((c) => c.easing.endSpeed)}
               range={SPEED_RANGE}
               step={0.05}
               unit="×"
-              edit={(doc, endSpeed) => patchEasing(doc, clipId, { endSpeed })}
+              stepLabel={`change End Speed${subject}`}
+              edit={(doc, endSpeed) => patchClipsEasing(doc, ids, { endSpeed })}
             />
           )}
         </>

@@ -1,9 +1,12 @@
-// The Inspector: the selected clip's parameters (paper §4.2, Figure 2) or the selected object's.
-// It re-renders on document and selection changes only, never on playhead moves.
+// The Inspector: the selected clips' parameters (paper §4.2, Figure 2) or the selected object's.
+// With several clips selected it edits the active one (the last clicked) and every other selected
+// clip of its kind together, showing "—" where they differ. It re-renders on document and
+// selection changes only, never on playhead moves.
 import type { SceneDoc } from '../../engine/schema';
 import { targetName } from '../timeline/rows';
 import { presetInfo } from '../../engine/presets';
-import { findClip, type ClipLocation } from '../../store/edits';
+import type { ClipLocation } from '../../store/edits';
+import { clipsOfActiveKind, isMixed } from '../../store/multi-clip-edits';
 import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';
 import { trackCluster } from '../../engine/cluster';
@@ -14,42 +17,58 @@ import { NumberField, Section } from './ParamFields';
 import { durationRange, START_RANGE } from '../fields/ranges';
 import { StylizationSection } from './StylizationSection';
 
-function ClipInspector({ doc, location }: { doc: SceneDoc; location: ClipLocation }) {
-  const { track, clip } = location;
+function ClipInspector({ doc, locations, selectedCount }: { doc: SceneDoc; locations: ClipLocation[]; selectedCount: number }) {
+  const { track, clip } = locations[0]!;
   const cluster = trackCluster(doc, track);
+  const clips = locations.map((l) => l.clip);
+  const ids = clips.map((c) => c.id);
+  const label = presetInfo(track.stylization).label;
+  const owners = [...new Set(locations.map((l) => targetName(doc, l.track.target)))];
+  const others = selectedCount - locations.length;
   return (
     <>
       <h2 className="inspector-heading">
-        {presetInfo(track.stylization).label} — {targetName(doc, track.target)}
+        {label} — {targetName(doc, track.target)}
       </h2>
-      <CommonSection clip={clip} cluster={cluster} />
+      {locations.length > 1 && (
+        <p className="multi-edit" data-testid="multi-edit">
+          Editing {locations.length} {label} clips ({owners.join(', ')}): a change applies to all of them; “—” marks values that differ.
+        </p>
+      )}
+      {others > 0 && (
+        <p className="hint">
+          {others} other selected clip{others === 1 ? ' is' : 's are'} of another kind and {others === 1 ? 'is' : 'are'} not edited here; click one to edit its kind.
+        </p>
+      )}
+      <CommonSection clips={clips} cluster={cluster} />
       <Section title="Timing">
-        <NumberField label="Start" unit="s" value={clip.start} range={START_RANGE} onCommit={(start) => applyTiming(clip.id, { start })} />
+        <NumberField label="Start" unit="s" value={clip.start} mixed={isMixed(clips.map((c) => c.start))} range={START_RANGE} onCommit={(start) => applyTiming(ids, { start })} />
         <NumberField
           label="Duration"
           unit="s"
           value={clip.duration}
+          mixed={isMixed(clips.map((c) => c.duration))}
           range={durationRange(doc.settings.fps)}
-          onCommit={(duration) => applyTiming(clip.id, { duration })}
+          onCommit={(duration) => applyTiming(ids, { duration })}
         />
       </Section>
-      <StylizationSection stylization={track.stylization} cluster={cluster} clip={clip} paths={doc.paths} />
+      <StylizationSection stylization={track.stylization} cluster={cluster} clips={clips} paths={doc.paths} />
     </>
   );
 }
 
 export function Inspector() {
   const doc = useScene((state) => state.doc);
-  const clipId = useUi((state) => state.selectedClipIds[0] ?? null);
+  const selectedClipIds = useUi((state) => state.selectedClipIds);
   const objectId = useUi((state) => state.selectedObjectIds[0] ?? null);
-  const location = clipId ? findClip(doc, clipId) : null;
-  const object = !location && objectId ? doc.objects.find((o) => o.id === objectId) : undefined;
+  const locations = selectedClipIds.length ? clipsOfActiveKind(doc, selectedClipIds) : [];
+  const object = locations.length === 0 && objectId ? doc.objects.find((o) => o.id === objectId) : undefined;
 
   return (
     <aside className="inspector" aria-label="Inspector">
-      {location ? (
-        // Keyed by clip, so typed drafts and errors never carry over to another clip.
-        <ClipInspector key={location.clip.id} doc={doc} location={location} />
+      {locations.length ? (
+        // Keyed by the clips edited, so typed drafts and errors never carry over to other clips.
+        <ClipInspector key={locations.map((l) => l.clip.id).join(' ')} doc={doc} locations={locations} selectedCount={selectedClipIds.length} />
       ) : object ? (
         <ObjectSection key={object.id} object={object} />
       ) : (

@@ -1,9 +1,12 @@
 // The selected object: its name (committed on Enter or blur), its colour and its model.
 import { useId, useRef, useState } from 'react';
-import type { SceneObject } from '../../engine/schema';
+import { MAX_COORDINATE, type SceneObject, type Vec3 } from '../../engine/schema';
+import { setObjectsHidden, setObjectTransform, type RestPose } from '../../store/object-edits';
+import { useUi } from '../../store/ui-store';
+import { duplicateSelectedObjects, removeSelectedObjects } from '../timeline/commands';
 import { renameObject, setObjectColor } from '../../store/scene-edits';
 import { useScene } from '../../store/scene-store';
-import { Section } from './ParamFields';
+import { CheckboxField, Section, Vec3Field } from './ParamFields';
 
 function NameField({ object }: { object: SceneObject }) {
   const id = useId();
@@ -11,7 +14,7 @@ function NameField({ object }: { object: SceneObject }) {
   const commit = () => {
     if (draft === null) return;
     // An empty or unchanged name is no edit: the field goes back to the object's name.
-    useScene.getState().apply((doc) => renameObject(doc, object.id, draft));
+    useScene.getState().apply((doc) => renameObject(doc, object.id, draft), 'rename object');
     setDraft(null);
   };
   return (
@@ -55,7 +58,7 @@ function ColourField({ object }: { object: SceneObject }) {
             const store = useScene.getState();
             if (!picking.current) {
               picking.current = true;
-              store.beginGesture();
+              store.beginGesture('change colour');
             }
             store.preview((doc) => setObjectColor(doc, object.id, color));
           }}
@@ -72,6 +75,29 @@ function ColourField({ object }: { object: SceneObject }) {
   );
 }
 
+const POSITION_RANGE = { min: -MAX_COORDINATE, max: MAX_COORDINATE };
+const SCALE_RANGE = { min: 0.001, max: 1000 };
+
+/** The rest pose: where the object stands before any clip moves it; the viewport's gizmo sets it too. */
+function PlacementSection({ object }: { object: SceneObject }) {
+  const set = (key: keyof RestPose, label: string) => (axis: number, component: number) =>
+    useScene.getState().apply((doc) => {
+      const current = doc.objects.find((o) => o.id === object.id);
+      if (!current) return doc;
+      const value = [...current[key]] as Vec3;
+      value[axis] = component;
+      return setObjectTransform(doc, object.id, { [key]: value });
+    }, label);
+  return (
+    <Section title="Placement">
+      <Vec3Field label="Position" value={object.position} range={POSITION_RANGE} onCommitAxis={set('position', 'move object')} />
+      <Vec3Field label="Rotation" unit="°" value={object.rotation} range={POSITION_RANGE} onCommitAxis={set('rotation', 'rotate object')} />
+      <Vec3Field label="Scale" unit="×" value={object.scale} range={SCALE_RANGE} onCommitAxis={set('scale', 'scale object')} />
+      <p className="hint">Where it stands before any clip; a Motion Path clip places it on its path instead.</p>
+    </Section>
+  );
+}
+
 export function ObjectSection({ object }: { object: SceneObject }) {
   return (
     <>
@@ -81,9 +107,19 @@ export function ObjectSection({ object }: { object: SceneObject }) {
         <ColourField object={object} />
         <div className="field">
           <span className="field-label">Model</span>
-          <span className="model-name">{object.model}</span>
+          <span className="model-name">{object.custom?.file ?? object.model}</span>
+        </div>
+        <CheckboxField
+          label="Hidden"
+          checked={object.hidden}
+          onChange={(hidden) => useScene.getState().apply((doc) => setObjectsHidden(doc, [object.id], hidden), hidden ? 'hide object' : 'show object')}
+        />
+        <div className="object-actions">
+          <button type="button" onClick={() => { useUi.getState().selectObject(object.id); duplicateSelectedObjects(); }} title="Duplicate, with its clips (Ctrl+D)">Duplicate</button>
+          <button type="button" onClick={() => { useUi.getState().selectObject(object.id); removeSelectedObjects(); }} title="Remove, with its tracks (Delete)">Remove</button>
         </div>
       </Section>
+      <PlacementSection object={object} />
     </>
   );
 }

@@ -4,7 +4,7 @@ import { useEffect, useId, useRef, type ReactNode } from 'react';
 import type { SceneDoc, Vec3 } from '../../engine/schema';
 import { useScene } from '../../store/scene-store';
 import type { Range } from '../fields/ranges';
-import { useNumberEntry, type CommitNumber } from '../fields/useNumberEntry';
+import { MIXED, useNumberEntry, type CommitNumber } from '../fields/useNumberEntry';
 
 function FieldError({ id, message }: { id: string; message: string | null }) {
   if (!message) return null;
@@ -24,12 +24,13 @@ interface NumberFieldProps {
   value: number;
   range: Range;
   unit?: string;
+  mixed?: boolean;
   onCommit: CommitNumber;
 }
 
-export function NumberField({ label, value, range, unit, onCommit }: NumberFieldProps) {
+export function NumberField({ label, value, range, unit, mixed, onCommit }: NumberFieldProps) {
   const id = useId();
-  const { error, inputProps } = useNumberEntry(value, range, onCommit);
+  const { error, inputProps } = useNumberEntry(value, range, onCommit, mixed);
   return (
     <div className="field">
       <label htmlFor={id}>{label}</label>
@@ -49,21 +50,20 @@ interface Vec3FieldProps {
   value: Vec3;
   range: Range;
   unit?: string;
-  onCommit(value: Vec3): void;
+  /** Per component: whether the edited clips differ there. */
+  mixed?: readonly [boolean, boolean, boolean];
+  /** Sets one component (each edited clip keeps its other two). */
+  onCommitAxis(axis: number, component: number): void;
 }
 
 /** Three typed entries labelled e.g. "End Scale X"; their errors go below the row. */
-export function Vec3Field({ label, value, range, unit, onCommit }: Vec3FieldProps) {
+export function Vec3Field({ label, value, range, unit, mixed, onCommitAxis }: Vec3FieldProps) {
   const id = useId();
-  const commitAxis = (axis: number) => (component: number) => {
-    const next = [...value] as Vec3;
-    next[axis] = component;
-    onCommit(next);
-  };
+  const commitAxis = (axis: number) => (component: number) => onCommitAxis(axis, component);
   const entries = [
-    useNumberEntry(value[0], range, commitAxis(0)),
-    useNumberEntry(value[1], range, commitAxis(1)),
-    useNumberEntry(value[2], range, commitAxis(2)),
+    useNumberEntry(value[0], range, commitAxis(0), mixed?.[0]),
+    useNumberEntry(value[1], range, commitAxis(1), mixed?.[1]),
+    useNumberEntry(value[2], range, commitAxis(2), mixed?.[2]),
   ];
   return (
     <fieldset className="field vec3">
@@ -97,6 +97,9 @@ interface SliderFieldProps {
   range: Range;
   step: number;
   unit?: string;
+  mixed?: boolean;
+  /** The undo step's name; "change <label>" by default. */
+  stepLabel?: string;
   /** The document with the value set; previewed while dragging, applied once on release. */
   edit(doc: SceneDoc, value: number): SceneDoc;
 }
@@ -106,10 +109,10 @@ interface SliderFieldProps {
  * on the slider is a step of its own. The visible label names the typed entry; the slider is
  * named by its title so that a label lookup finds one input.
  */
-export function SliderField({ label, value, range, step, unit, edit }: SliderFieldProps) {
+export function SliderField({ label, value, range, step, unit, mixed, stepLabel = `change ${label}`, edit }: SliderFieldProps) {
   const id = useId();
   const dragging = useRef(false);
-  const { error, inputProps } = useNumberEntry(value, range, (v) => useScene.getState().apply((doc) => edit(doc, v)));
+  const { error, inputProps } = useNumberEntry(value, range, (v) => useScene.getState().apply((doc) => edit(doc, v), stepLabel), mixed);
 
   // Stable, so the window listeners can be removed again.
   const endDrag = useRef(() => {
@@ -121,7 +124,7 @@ export function SliderField({ label, value, range, step, unit, edit }: SliderFie
   });
   const startDrag = () => {
     dragging.current = true;
-    useScene.getState().beginGesture();
+    useScene.getState().beginGesture(stepLabel);
     // The release can happen outside the slider.
     window.addEventListener('pointerup', endDrag.current);
     window.addEventListener('pointercancel', endDrag.current);
@@ -130,7 +133,7 @@ export function SliderField({ label, value, range, step, unit, edit }: SliderFie
   const onSlide = (v: number) => {
     const store = useScene.getState();
     if (dragging.current) store.preview((doc) => edit(doc, v));
-    else store.apply((doc) => edit(doc, v));
+    else store.apply((doc) => edit(doc, v), stepLabel);
   };
 
   return (
@@ -144,6 +147,7 @@ export function SliderField({ label, value, range, step, unit, edit }: SliderFie
           max={range.max}
           step={step}
           value={value}
+          className={mixed ? 'mixed' : undefined}
           onPointerDown={startDrag}
           onChange={(event) => onSlide(Number(event.currentTarget.value))}
         />
@@ -165,17 +169,21 @@ interface SelectFieldProps<T extends string> {
   value: T;
   options: readonly Option<T>[];
   disabled?: boolean;
+  mixed?: boolean;
   onChange(value: T): void;
 }
 
-export function SelectField<T extends string>({ label, value, options, disabled, onChange }: SelectFieldProps<T>) {
+const MIXED_OPTION = '\u0000mixed';
+
+export function SelectField<T extends string>({ label, value, options, disabled, mixed, onChange }: SelectFieldProps<T>) {
   const id = useId();
   const known = options.some((o) => o.value === value);
   return (
     <div className="field">
       <label htmlFor={id}>{label}</label>
-      <select id={id} value={value} disabled={disabled} onChange={(event) => onChange(event.currentTarget.value as T)}>
-        {!known && <option value={value} disabled>(missing)</option>}
+      <select id={id} value={mixed ? MIXED_OPTION : value} disabled={disabled} onChange={(event) => onChange(event.currentTarget.value as T)}>
+        {mixed && <option value={MIXED_OPTION} disabled>{MIXED}</option>}
+        {!mixed && !known && <option value={value} disabled>(missing)</option>}
         {options.map((o) => (
           <option key={o.value} value={o.value}>
             {o.label}
@@ -186,10 +194,18 @@ export function SelectField<T extends string>({ label, value, options, disabled,
   );
 }
 
-export function CheckboxField({ label, checked, onChange }: { label: string; checked: boolean; onChange(checked: boolean): void }) {
+export function CheckboxField({ label, checked, mixed, onChange }: { label: string; checked: boolean; mixed?: boolean; onChange(checked: boolean): void }) {
   return (
     <label className="field checkbox">
-      <input type="checkbox" checked={checked} onChange={(event) => onChange(event.currentTarget.checked)} />
+      <input
+        type="checkbox"
+        checked={checked && !mixed}
+        aria-checked={mixed ? 'mixed' : undefined}
+        ref={(input) => {
+          if (input) input.indeterminate = Boolean(mixed);
+        }}
+        onChange={(event) => onChange(event.currentTarget.checked)}
+      />
       {label}
     </label>
   );

@@ -1,64 +1,98 @@
-// paper §4.2: the parameters of the selected clip's stylization, as its cluster's Action and
-// Effect modules declare them (registry/types.ts FieldSpec). Nothing here knows a stylization.
+// paper §4.2: the parameters of the selected clips' stylization, as their cluster's Action and
+// Effect modules declare them (registry/types.ts FieldSpec). Nothing here knows a stylization:
+// every field kind edits every clip being edited, showing "—" where they differ.
 import type { ResolvedCluster } from '../../engine/cluster';
 import { actionModule, clipFields, clipParamsSchema, effectModule } from '../../engine/registry';
 import type { FieldSpec } from '../../engine/registry/types';
 import type { Clip, MotionPath, Stylization, Vec3 } from '../../engine/schema';
+import { isMixed } from '../../store/multi-clip-edits';
 import { paramRange } from '../fields/ranges';
-import { applyParams, patchParams } from './clip-edits';
+import { applyParam, setClipsParam } from './clip-edits';
 import { CheckboxField, Section, SelectField, SliderField, Vec3Field } from './ParamFields';
 
 interface FieldProps {
   field: FieldSpec;
-  clip: Clip;
+  /** The clips being edited, the active one first: it gives the values shown. */
+  clips: readonly Clip[];
   schema: ReturnType<typeof clipParamsSchema>;
   paths: readonly MotionPath[];
 }
 
-function ParamField({ field, clip, schema, paths }: FieldProps) {
-  const value = clip.params[field.key];
-  const set = (next: unknown) => applyParams(clip.id, { [field.key]: next });
+function ParamField({ field, clips, schema, paths }: FieldProps) {
+  const ids = clips.map((c) => c.id);
+  const values = clips.map((c) => c.params[field.key]);
+  const value = values[0];
+  const mixed = isMixed(values);
+  const set = (next: unknown) => applyParam(ids, field.key, field.label, next);
   switch (field.kind) {
     case 'path':
       return (
         <SelectField
           label={field.label}
           value={String(value)}
+          mixed={mixed}
           options={paths.map((path) => ({ value: path.id, label: path.name || path.id }))}
           onChange={set}
         />
       );
     case 'select':
-      return <SelectField label={field.label} value={String(value)} options={field.options} onChange={set} />;
+      return <SelectField label={field.label} value={String(value)} mixed={mixed} options={field.options} onChange={set} />;
     case 'checkbox':
-      return <CheckboxField label={field.label} checked={value === true} onChange={set} />;
-    case 'vec3':
-      return <Vec3Field label={field.label} unit={field.unit} value={value as Vec3} range={paramRange(schema, field.key)} onCommit={set} />;
+      return <CheckboxField label={field.label} checked={value === true} mixed={mixed} onChange={set} />;
+    case 'vec3': {
+      const axisMixed = [0, 1, 2].map((axis) => isMixed(values.map((v) => (v as Vec3)[axis]))) as [boolean, boolean, boolean];
+      return (
+        <Vec3Field
+          label={field.label}
+          unit={field.unit}
+          value={value as Vec3}
+          mixed={axisMixed}
+          range={paramRange(schema, field.key)}
+          onCommitAxis={(axis, component) =>
+            applyParam(ids, field.key, field.label, (old: unknown) => {
+              const next = [...(old as Vec3)] as Vec3;
+              next[axis] = component;
+              return next;
+            })
+          }
+        />
+      );
+    }
     case 'slider':
       return (
         <SliderField
           label={field.label}
           value={value as number}
+          mixed={mixed}
           range={paramRange(schema, field.key)}
           step={field.step}
           unit={field.unit}
-          edit={(doc, next) => patchParams(doc, clip.id, { [field.key]: next })}
+          stepLabel={`change ${field.label}${ids.length > 1 ? ` of ${ids.length} clips` : ''}`}
+          edit={(doc, next) => setClipsParam(doc, ids, field.key, next)}
         />
       );
   }
 }
 
-export function StylizationSection({ stylization, cluster, clip, paths }: { stylization: Stylization; cluster: ResolvedCluster; clip: Clip; paths: readonly MotionPath[] }) {
+interface Props {
+  stylization: Stylization;
+  cluster: ResolvedCluster;
+  clips: readonly Clip[];
+  paths: readonly MotionPath[];
+}
+
+export function StylizationSection({ stylization, cluster, clips, paths }: Props) {
   const effect = effectModule(stylization);
   const action = actionModule(cluster.action);
   const schema = clipParamsSchema(stylization, cluster.action);
   const title = effect.action === cluster.action ? effect.label : `${effect.label} (${action.label})`;
+  const active = clips[0]!;
   return (
     <Section title={`${title} parameters`}>
       {clipFields(stylization, cluster.action)
-        .filter((field) => !field.when || field.when(clip.params))
+        .filter((field) => !field.when || field.when(active.params))
         .map((field) => (
-          <ParamField key={field.key} field={field} clip={clip} schema={schema} paths={paths} />
+          <ParamField key={field.key} field={field} clips={clips} schema={schema} paths={paths} />
         ))}
       {action.help && <p className="hint">{action.help}</p>}
     </Section>

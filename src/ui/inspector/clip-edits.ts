@@ -1,34 +1,27 @@
-// Inspector edits, built on the store's pure edits. Each reads the clip from the document it is
-// given, so the same edit works on the live document (apply) and on a gesture's base (preview).
-import type { ClipParams, Easing, SceneDoc } from '../../engine/schema';
-import { findClip, setClipEasing, setClipParams, setClipTiming } from '../../store/edits';
+// Inspector edits, built on the store's pure edits. Each applies to every clip the inspector edits
+// (the active clip and the selected clips of its kind) in one step; the same edit works on the
+// live document (apply) and on a gesture's base (preview).
+import { patchClipsEasing, setClipsParam, setClipsTiming } from '../../store/multi-clip-edits';
 import { useScene } from '../../store/scene-store';
 
 export const OVERLAP_MESSAGE = 'That would overlap another clip on this track';
 
-export function patchParams(doc: SceneDoc, clipId: string, patch: Partial<ClipParams>): SceneDoc {
-  const found = findClip(doc, clipId);
-  return found ? setClipParams(doc, clipId, { ...found.clip.params, ...patch } as ClipParams) : doc;
+const subject = (count: number) => (count > 1 ? ` of ${count} clips` : '');
+
+export function applyParam(clipIds: readonly string[], key: string, label: string, value: unknown | ((old: unknown) => unknown)): void {
+  useScene.getState().apply((doc) => setClipsParam(doc, clipIds, key, value), `change ${label}${subject(clipIds.length)}`);
 }
 
-export function patchEasing(doc: SceneDoc, clipId: string, patch: Partial<Easing>): SceneDoc {
-  const found = findClip(doc, clipId);
-  return found ? setClipEasing(doc, clipId, { ...found.clip.easing, ...patch }) : doc;
-}
+export { patchClipsEasing, setClipsParam };
 
-export function applyParams(clipId: string, patch: Partial<ClipParams>): void {
-  useScene.getState().apply((doc) => patchParams(doc, clipId, patch));
-}
-
-/** Applies a typed start or duration; returns the refusal message when it would overlap. */
-export function applyTiming(clipId: string, timing: { start?: number; duration?: number }): string | null {
+/** Applies a typed start or duration to every edited clip; returns the refusal message when one would overlap. */
+export function applyTiming(clipIds: readonly string[], timing: { start?: number; duration?: number }): string | null {
   let refused = false;
+  const label = `change ${timing.start !== undefined ? 'start' : 'duration'}${subject(clipIds.length)}`;
   useScene.getState().apply((doc) => {
-    const found = findClip(doc, clipId);
-    if (!found) return doc;
-    const next = setClipTiming(doc, clipId, timing.start ?? found.clip.start, timing.duration ?? found.clip.duration);
+    const next = setClipsTiming(doc, clipIds, timing);
     refused = next === doc;
     return next;
-  });
+  }, label);
   return refused ? OVERLAP_MESSAGE : null;
 }

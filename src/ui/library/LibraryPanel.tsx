@@ -89,7 +89,7 @@ function PresetCard({ preset }: { preset: PresetInfo }) {
       const result = addClip(doc, { target: drop.target, stylization: preset.stylization, start: drop.start, duration: NEW_CLIP_SECONDS, trackId: drop.trackId });
       clipId = result.clipId;
       return result.doc;
-    });
+    }, `add ${preset.label} clip`);
     if (clipId) useUi.getState().selectClips([clipId]);
   };
 

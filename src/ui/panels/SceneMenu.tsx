@@ -2,6 +2,7 @@
 import { useEffect, useRef, useState } from 'react';
 import { copyLink, openRecent, refreshRecent, useSession } from '../session/session';
 import { addModelFile } from './add-model';
+import { newScene } from './scene-commands';
 
 const when = (ms: number) => {
   const date = new Date(ms);
@@ -39,6 +40,7 @@ export function SceneMenu() {
       <button type="button" aria-haspopup="menu" aria-expanded={open} onClick={() => setOpen(!open)}>Scene ▾</button>
       {open && (
         <div className="menu" role="menu" aria-label="Scene">
+          <button type="button" role="menuitem" onClick={run(newScene)}>New scene</button>
           <button type="button" role="menuitem" onClick={run(() => void copyLink())}>Copy link <kbd>Ctrl+Shift+C</kbd></button>
           <button type="button" role="menuitem" onClick={run(() => modelInput.current?.click())}>Add model…</button>
           <div className="menu-heading">Recent scenes</div>

@@ -45,7 +45,7 @@ export async function addModelFile(file: File): Promise<boolean> {
     const result = addCustomObject(doc, customModelOf(hash, file.name, model), stem.charAt(0).toUpperCase() + stem.slice(1));
     objectId = result.objectId;
     return result.doc;
-  });
+  }, 'add model');
   if (!objectId) return refuse('(model): the scene already has as many objects as it may');
   useUi.getState().selectObject(objectId);
   useToast.getState().show(`Added “${file.name}” as a new object.`);

@@ -10,8 +10,17 @@ import { useScene } from '../../store/scene-store';
 import { snapCandidates, snapSpan, snapTime } from '../../store/snap';
 import { useUi } from '../../store/ui-store';
 import { SNAP_PX, TRIM_HANDLE_PX } from './geometry';
+import { fitTimeline } from './zoom';
 
 type Mode = 'move' | 'trim-start' | 'trim-end';
+
+/** Narrower than this, a clip's trim handles sit just outside it (drawn by CSS), so it can still be moved. */
+const TINY_PX = 3 * TRIM_HANDLE_PX;
+
+function edgeAt(offset: number, width: number): Mode {
+  if (width < TINY_PX) return offset < 0 ? 'trim-start' : offset > width ? 'trim-end' : 'move';
+  return offset < TRIM_HANDLE_PX ? 'trim-start' : offset > width - TRIM_HANDLE_PX ? 'trim-end' : 'move';
+}
 
 interface DragState {
   mode: Mode;
@@ -45,14 +54,16 @@ export const ClipView = memo(function ClipView({ track, clip, zoom, selected }: 
     const ui = useUi.getState();
     if (event.shiftKey) ui.selectClips([clip.id], true);
     else if (!ui.selectedClipIds.includes(clip.id)) ui.selectClips([clip.id]);
+    // A click inside a selection makes this clip the one the inspector shows.
+    else ui.activateClip(clip.id);
     const offset = event.clientX - event.currentTarget.getBoundingClientRect().left;
-    const width = clip.duration * zoom;
-    const mode: Mode = offset < TRIM_HANDLE_PX && width > 3 * TRIM_HANDLE_PX ? 'trim-start' : offset > width - TRIM_HANDLE_PX ? 'trim-end' : 'move';
+    const width = event.currentTarget.getBoundingClientRect().width;
+    const mode = edgeAt(offset, width);
     const selectedIds = useUi.getState().selectedClipIds;
     const clipIds = mode === 'move' && selectedIds.includes(clip.id) ? selectedIds : [clip.id];
     drag.current = { mode, pointerX: event.clientX, clipIds, start: clip.start, duration: clip.duration, moved: false };
     event.currentTarget.setPointerCapture(event.pointerId);
-    useScene.getState().beginGesture();
+    useScene.getState().beginGesture(mode === 'move' ? (clipIds.length > 1 ? 'move clips' : 'move clip') : 'trim clip');
   };
 
   const onPointerMove = (event: ReactPointerEvent<HTMLDivElement>) => {
@@ -98,6 +109,7 @@ export const ClipView = memo(function ClipView({ track, clip, zoom, selected }: 
   };
 
   const label = clipLabel(track, clip);
+  const width = Math.max(2, clip.duration * zoom);
   return (
     <>
       <div
@@ -106,9 +118,10 @@ export const ClipView = memo(function ClipView({ track, clip, zoom, selected }: 
         aria-label={label}
         aria-pressed={selected}
         data-clip-id={clip.id}
-        className={`clip clip-${track.stylization}${selected ? ' selected' : ''}${track.muted ? ' muted' : ''}`}
-        style={{ left: clip.start * zoom, width: Math.max(2, clip.duration * zoom) }}
-        title={`${label} · ${clip.start.toFixed(2)}–${(clip.start + clip.duration).toFixed(2)} s`}
+        className={`clip clip-${track.stylization}${selected ? ' selected' : ''}${track.muted ? ' muted' : ''}${width < TINY_PX ? ' tiny' : ''}`}
+        style={{ left: clip.start * zoom, width }}
+        title={`${label} · ${clip.start.toFixed(2)}–${(clip.start + clip.duration).toFixed(2)} s · double-click to zoom to it`}
+        onDoubleClick={() => fitTimeline(clip.start, clip.start + clip.duration)}
         onPointerDown={onPointerDown}
         onPointerMove={onPointerMove}
         onPointerUp={() => finish(true)}

@@ -1,5 +1,5 @@
 import { useEffect, useRef, useState } from 'react';
-import { PRESETS } from '../../engine/presets';
+import { PRESETS, presetInfo } from '../../engine/presets';
 import type { Stylization } from '../../engine/schema';
 import { addClip } from '../../store/edits';
 import { renameGroup, renameObject, ungroup } from '../../store/scene-edits';
@@ -16,7 +16,7 @@ export function addPresetAtPlayhead(row: TimelineRow, stylization: Stylization):
     const result = addClip(doc, { target: row.target, stylization, start: usePlayback.getState().time });
     clipId = result.clipId;
     return result.doc;
-  });
+  }, `add ${presetInfo(stylization).label} clip`);
   if (clipId) useUi.getState().selectClips([clipId]);
 }
 
@@ -45,7 +45,7 @@ export function RowHeader({ row, collapsed, selected }: Props) {
   const isGroup = row.target.kind === 'group';
   const commitName = (name: string) => {
     setEditing(false);
-    useScene.getState().apply((doc) => (isGroup ? renameGroup(doc, row.id, name) : renameObject(doc, row.id, name)));
+    useScene.getState().apply((doc) => (isGroup ? renameGroup(doc, row.id, name) : renameObject(doc, row.id, name)), isGroup ? 'rename group' : 'rename object');
   };
   return (
     <div className={`tl-header row-header${selected ? ' selected' : ''}${menuOpen ? ' menu-open' : ''}`}>
@@ -84,7 +84,7 @@ export function RowHeader({ row, collapsed, selected }: Props) {
         </>
       )}
       {isGroup && (
-        <button type="button" className="small" aria-label={`Ungroup ${row.name}`} title="Ungroup (removes the group's tracks)" onClick={() => useScene.getState().apply((doc) => ungroup(doc, row.id))}>
+        <button type="button" className="small" aria-label={`Ungroup ${row.name}`} title="Ungroup (removes the group's tracks)" onClick={() => useScene.getState().apply((doc) => ungroup(doc, row.id), 'ungroup')}>
           ⊟
         </button>
       )}

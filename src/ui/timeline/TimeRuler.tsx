@@ -3,12 +3,14 @@ import { useStoreSubscription } from '../hooks/useStoreSubscription';
 import { usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
 import { formatTime } from './TimeReadout';
-import { HEADER_WIDTH, TAIL_SECONDS, timeAtClientX } from './geometry';
+import { HEADER_WIDTH, timeAtClientX } from './geometry';
 
 interface Props {
   zoom: number;
   duration: number;
   fps: number;
+  /** How many seconds the timeline shows (past the end, to the last clip and a little more). */
+  shownSeconds: number;
 }
 
 /** Seconds between labelled ticks, so labels stay about 60 px apart or more. */
@@ -20,7 +22,7 @@ function tickStep(zoom: number): number {
  * The ruler: click or drag to scrub (to whole frames); as a slider it takes the arrow keys
  * (a frame), Page Up/Down (a second), Home and End.
  */
-export function TimeRuler({ zoom, duration, fps }: Props) {
+export function TimeRuler({ zoom, duration, fps, shownSeconds }: Props) {
   const ruler = useRef<HTMLDivElement>(null);
   const scrubbing = useRef(false);
 
@@ -55,7 +57,7 @@ export function TimeRuler({ zoom, duration, fps }: Props) {
 
   const step = tickStep(zoom);
   const ticks = [];
-  for (let t = 0; t <= duration + TAIL_SECONDS + 1e-9; t += step) ticks.push(Number(t.toFixed(3)));
+  for (let t = 0; t <= shownSeconds + 1e-9; t += step) ticks.push(Number(t.toFixed(3)));
   return (
     <div
       ref={ruler}
@@ -76,7 +78,8 @@ export function TimeRuler({ zoom, duration, fps }: Props) {
           {Number.isInteger(t) ? `${t}s` : t.toFixed(2).replace(/0$/, '')}
         </span>
       ))}
-      <div className="scene-end" style={{ left: HEADER_WIDTH + duration * zoom }} title="End of the scene" />
+      <div className="ruler-after-end" style={{ left: HEADER_WIDTH + duration * zoom }} aria-hidden="true" />
+      <div className="scene-end" style={{ left: HEADER_WIDTH + duration * zoom }} title={`End of the scene (${Number(duration.toFixed(3))} s)`} />
     </div>
   );
 }

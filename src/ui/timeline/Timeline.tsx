@@ -1,7 +1,7 @@
 // The timeline sequencer (paper §4.1, Figure 1c): a row per object and per group with its tracks
 // of clips, a ruler to scrub, the playhead, zoom and marquee selection. It re-renders when the
 // document, the selection or the zoom change, never when the playhead moves.
-import { useMemo, useRef, useState, type PointerEvent, type WheelEvent } from 'react';
+import { useEffect, useLayoutEffect, useMemo, useRef, useState, type PointerEvent } from 'react';
 import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';
 import { TAIL_SECONDS, HEADER_WIDTH } from './geometry';
@@ -12,6 +12,7 @@ import { TimelineToolbar } from './TimelineToolbar';
 import { TimeRuler } from './TimeRuler';
 import { TrackLane } from './TrackLane';
 import { useTimelineShortcuts } from './useTimelineShortcuts';
+import { zoomTimeline } from './zoom';
 
 interface Marquee {
   x0: number;
@@ -39,6 +40,7 @@ export function Timeline() {
   const tracks = useScene((state) => state.doc.tracks);
   const { duration, fps } = useScene((state) => state.doc.settings);
   const zoom = useUi((state) => state.zoom);
+  const zoomAnchor = useUi((state) => state.zoomAnchor);
   const selectedClipIds = useUi((state) => state.selectedClipIds);
   const selectedObjectIds = useUi((state) => state.selectedObjectIds);
   const collapsed = useUi((state) => state.collapsedRows);
@@ -47,11 +49,27 @@ export function Timeline() {
   const [marquee, setMarquee] = useState<Marquee | null>(null);
   useTimelineShortcuts();
 
-  const onWheel = (event: WheelEvent<HTMLDivElement>) => {
-    if (!event.ctrlKey) return;
-    event.preventDefault();
-    useUi.getState().setZoom(zoom * Math.exp(-event.deltaY * 0.002));
-  };
+  // Ctrl+wheel zooms around the pointer. Registered by hand as non-passive (React's onWheel is
+  // passive), so preventDefault keeps the browser from zooming the whole page.
+  useEffect(() => {
+    const element = body.current!;
+    const onWheel = (event: globalThis.WheelEvent) => {
+      if (!(event.ctrlKey || event.metaKey)) return;
+      event.preventDefault();
+      zoomTimeline(useUi.getState().zoom * Math.exp(-event.deltaY * 0.002), event.clientX);
+    };
+    element.addEventListener('wheel', onWheel, { passive: false });
+    return () => element.removeEventListener('wheel', onWheel);
+  }, []);
+  // After a zoom, scroll so its anchor time is where it was (the content's new width is laid out).
+  useLayoutEffect(() => {
+    if (!zoomAnchor || !body.current) return;
+    const scrollLeft = Math.max(0, HEADER_WIDTH + zoomAnchor.time * zoom - zoomAnchor.offset);
+    // Room to scroll that far even when the content would end sooner (zooming in near its end).
+    (body.current.firstElementChild as HTMLElement).style.minWidth = `${scrollLeft + body.current.clientWidth}px`;
+    body.current.scrollLeft = scrollLeft;
+    useUi.setState({ zoomAnchor: null });
+  }, [zoom, zoomAnchor]);
 
   const onPointerDown = (event: PointerEvent<HTMLDivElement>) => {
     const target = event.target as HTMLElement;
@@ -69,20 +87,24 @@ export function Timeline() {
     useUi.getState().selectClips([...new Set([...next.base, ...hit])]);
   };
 
-  const width = HEADER_WIDTH + (duration + TAIL_SECONDS) * zoom;
+  const lastEnd = useMemo(() => Math.max(0, ...tracks.flatMap((t) => t.clips.map((c) => c.start + c.duration))), [tracks]);
+  const shownSeconds = Math.max(duration, lastEnd) + TAIL_SECONDS;
+  const width = HEADER_WIDTH + shownSeconds * zoom;
   return (
     <section className="timeline" aria-label="Timeline">
       <TimelineToolbar />
       <div
         className="tl-body"
         ref={body}
-        onWheel={onWheel}
+        data-zoom={zoom}
         onPointerDown={onPointerDown}
         onPointerMove={onPointerMove}
         onPointerUp={() => setMarquee(null)}
       >
         <div className="tl-content" style={{ width }}>
-          <TimeRuler zoom={zoom} duration={duration} fps={fps} />
+          <TimeRuler zoom={zoom} duration={duration} fps={fps} shownSeconds={shownSeconds} />
+          {/* After the scene's end: outside the animation, drawn as such. */}
+          <div className="after-end" style={{ left: HEADER_WIDTH + duration * zoom }} aria-hidden="true" />
           {rows.map((row) => {
             const isCollapsed = Boolean(collapsed[row.id]);
             return (

@@ -3,9 +3,10 @@ import { usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
 import { MAX_ZOOM, MIN_ZOOM, useUi } from '../../store/ui-store';
 import {
-  copySelectedClips, deleteSelectedClips, duplicateSelectedClips, groupSelectedObjects, jumpToStart, pasteClipsAtPlayhead,
+  copySelectedClips, deleteSelectedClips, duplicateSelectedClips, fitScene, groupSelectedObjects, jumpToStart, pasteClipsAtPlayhead,
   reverseSelectedClips, stepFrames,
 } from './commands';
+import { zoomTimeline } from './zoom';
 import { TimeReadout } from './TimeReadout';
 import { useNumberEntry } from '../fields/useNumberEntry';
 
@@ -14,7 +15,7 @@ const SCENE_DURATION_RANGE = { min: 0.1, max: MAX_SCENE_SECONDS };
 function DurationField() {
   const duration = useScene((state) => state.doc.settings.duration);
   const { error, inputProps } = useNumberEntry(duration, SCENE_DURATION_RANGE, (seconds) => {
-    useScene.getState().apply((doc) => setSceneDuration(doc, seconds));
+    useScene.getState().apply((doc) => setSceneDuration(doc, seconds), 'change scene duration');
   });
   return (
     <label className="duration-field">
@@ -37,11 +38,11 @@ export function TimelineToolbar() {
   return (
     <div className="tl-toolbar" role="toolbar" aria-label="Timeline">
       <button type="button" onClick={jumpToStart} aria-label="Jump to start" title="Jump to start (Home)">|◂</button>
-      <button type="button" onClick={() => stepFrames(-1)} aria-label="Previous frame" title="Previous frame (←)">◂</button>
+      <button type="button" onClick={() => stepFrames(-1)} aria-label="Previous frame" title="Previous frame (← or ,)">◂</button>
       <button type="button" className="play" onClick={() => usePlayback.getState().toggle()} aria-label={playing ? 'Pause' : 'Play'} title="Play / pause (Space)">
         {playing ? '❚❚' : '▶'}
       </button>
-      <button type="button" onClick={() => stepFrames(1)} aria-label="Next frame" title="Next frame (→)">▸</button>
+      <button type="button" onClick={() => stepFrames(1)} aria-label="Next frame" title="Next frame (→ or .)">▸</button>
       <button type="button" aria-pressed={loop} aria-label="Loop" title="Loop playback" onClick={() => usePlayback.getState().setLoop(!loop)}>⟲</button>
       <TimeReadout />
       <DurationField />
@@ -55,8 +56,19 @@ export function TimelineToolbar() {
       <span className="tl-status" role="status" aria-live="polite">{status}</span>
       <label className="zoom">
         Zoom
-        <input type="range" min={MIN_ZOOM} max={MAX_ZOOM} value={zoom} onChange={(event) => useUi.getState().setZoom(Number(event.currentTarget.value))} />
+        {/* Logarithmic, so each step of the slider zooms by the same factor. */}
+        <input
+          type="range"
+          min={Math.log(MIN_ZOOM)}
+          max={Math.log(MAX_ZOOM)}
+          step={0.01}
+          value={Math.log(zoom)}
+          aria-valuetext={`${Math.round(zoom)} pixels per second`}
+          onChange={(event) => zoomTimeline(Math.exp(Number(event.currentTarget.value)))}
+        />
       </label>
+      <button type="button" onClick={fitScene} title="Fit the scene in the timeline (F)">Fit</button>
+      <button type="button" aria-label="Keyboard shortcuts" title="Keyboard shortcuts (?)" onClick={() => useUi.getState().setShowShortcuts(true)}>?</button>
     </div>
   );
 }

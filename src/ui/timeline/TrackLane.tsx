@@ -26,11 +26,11 @@ export const TrackLane = memo(function TrackLane({ row, track, zoom, selectedCli
           aria-pressed={track.muted}
           aria-label={`Mute ${label} track of ${row.name}`}
           title={track.muted ? 'Unmute' : 'Mute'}
-          onClick={() => useScene.getState().apply((doc) => setTrackMuted(doc, track.id, !track.muted))}
+          onClick={() => useScene.getState().apply((doc) => setTrackMuted(doc, track.id, !track.muted), track.muted ? 'unmute track' : 'mute track')}
         >
           M
         </button>
-        <button type="button" className="small" aria-label={`Remove ${label} track of ${row.name}`} title="Remove track" onClick={() => useScene.getState().apply((doc) => deleteTrack(doc, track.id))}>
+        <button type="button" className="small" aria-label={`Remove ${label} track of ${row.name}`} title="Remove track" onClick={() => useScene.getState().apply((doc) => deleteTrack(doc, track.id), 'remove track')}>
           ×
         </button>
       </div>

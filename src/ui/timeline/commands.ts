@@ -1,22 +1,68 @@
 // Timeline commands shared by the toolbar buttons and the keyboard shortcuts.
 import { copyClips, deleteClips, duplicateClips, pasteClips, toggleDirection } from '../../store/edits';
+import { duplicateObjects, removeObjects, setObjectsHidden } from '../../store/object-edits';
 import { groupObjects } from '../../store/scene-edits';
 import { usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';
+import { fitTimeline } from './zoom';
 
 const selected = () => useUi.getState().selectedClipIds;
 
 export function deleteSelectedClips(): void {
   const ids = selected();
   if (ids.length === 0) return;
-  useScene.getState().apply((doc) => deleteClips(doc, ids));
+  useScene.getState().apply((doc) => deleteClips(doc, ids), ids.length === 1 ? 'delete clip' : `delete ${ids.length} clips`);
   useUi.getState().selectClips([]);
+}
+
+const objectsLabel = (verb: string, ids: readonly string[]) => (ids.length === 1 ? `${verb} object` : `${verb} ${ids.length} objects`);
+
+/** Delete: the selected clips, or with none the selected objects (with their tracks). */
+export function deleteSelection(): void {
+  if (selected().length) return deleteSelectedClips();
+  removeSelectedObjects();
+}
+
+export function removeSelectedObjects(): void {
+  const ids = useUi.getState().selectedObjectIds;
+  if (ids.length === 0) return;
+  useScene.getState().apply((doc) => removeObjects(doc, ids), objectsLabel('remove', ids));
+  useUi.getState().selectObject(null);
+}
+
+/** Ctrl+D: the selected clips, or with none the selected objects (with their clips). */
+export function duplicateSelection(): void {
+  if (selected().length) return duplicateSelectedClips();
+  duplicateSelectedObjects();
+}
+
+export function duplicateSelectedObjects(): void {
+  const ids = useUi.getState().selectedObjectIds;
+  if (ids.length === 0) return;
+  let created: string[] = [];
+  useScene.getState().apply((doc) => {
+    const result = duplicateObjects(doc, ids);
+    created = result.objectIds;
+    return result.doc;
+  }, objectsLabel('duplicate', ids));
+  if (created.length) {
+    useUi.getState().selectObject(created[0]!);
+    for (const id of created.slice(1)) useUi.getState().selectObject(id, true);
+  }
+}
+
+export function toggleSelectedHidden(): void {
+  const ids = useUi.getState().selectedObjectIds;
+  const { doc } = useScene.getState();
+  if (ids.length === 0) return;
+  const hide = ids.some((id) => !doc.objects.find((o) => o.id === id)?.hidden);
+  useScene.getState().apply((d) => setObjectsHidden(d, ids, hide), objectsLabel(hide ? 'hide' : 'show', ids));
 }
 
 export function reverseSelectedClips(): void {
   const ids = selected();
-  if (ids.length) useScene.getState().apply((doc) => toggleDirection(doc, ids));
+  if (ids.length) useScene.getState().apply((doc) => toggleDirection(doc, ids), 'reverse clip direction');
 }
 
 export function duplicateSelectedClips(): void {
@@ -27,7 +73,7 @@ export function duplicateSelectedClips(): void {
     const result = duplicateClips(doc, ids);
     created = result.clipIds;
     return result.doc;
-  });
+  }, ids.length === 1 ? 'duplicate clip' : `duplicate ${ids.length} clips`);
   useUi.getState().selectClips(created);
 }
 
@@ -46,7 +92,7 @@ export function pasteClipsAtPlayhead(): void {
     const result = pasteClips(doc, entries, usePlayback.getState().time);
     created = result.clipIds;
     return result.doc;
-  });
+  }, entries.length === 1 ? 'paste clip' : `paste ${entries.length} clips`);
   useUi.getState().selectClips(created);
 }
 
@@ -57,7 +103,7 @@ export function groupSelectedObjects(): void {
     const result = groupObjects(doc, ids);
     groupId = result.groupId;
     return result.doc;
-  });
+  }, 'group objects');
   if (groupId) useUi.getState().setStatus('Grouped: clips on the group’s row apply to each member.');
 }
 
@@ -70,4 +116,14 @@ export function stepFrames(frames: number): void {
 
 export function jumpToStart(): void {
   usePlayback.getState().setTime(0);
+}
+
+export function jumpToEnd(): void {
+  usePlayback.getState().setPlaying(false);
+  usePlayback.getState().setTime(useScene.getState().doc.settings.duration);
+}
+
+/** Fits the whole scene in the timeline's view (F). */
+export function fitScene(): void {
+  fitTimeline(0, useScene.getState().doc.settings.duration);
 }

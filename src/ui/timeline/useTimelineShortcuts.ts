@@ -1,11 +1,17 @@
 import { useEffect } from 'react';
 import { usePlayback } from '../../store/playback';
-import { copySelectedClips, deleteSelectedClips, duplicateSelectedClips, jumpToStart, pasteClipsAtPlayhead, stepFrames } from './commands';
+import { useUi } from '../../store/ui-store';
+import {
+  copySelectedClips, deleteSelection, duplicateSelection, fitScene, jumpToEnd, jumpToStart, pasteClipsAtPlayhead, stepFrames, toggleSelectedHidden,
+} from './commands';
 
 const isTyping = (target: EventTarget | null) =>
   target instanceof HTMLElement && (target.isContentEditable || /^(INPUT|TEXTAREA|SELECT)$/.test(target.tagName)) && (target as HTMLInputElement).type !== 'range';
 
-/** Space, Delete, Ctrl+D/C/V, Home and the arrow keys, unless a text field has the focus. */
+/**
+ * The app's single-key shortcuts, unless a text field has the focus; the list the Keyboard
+ * shortcuts panel shows (SHORTCUTS) is kept beside them.
+ */
 export function useTimelineShortcuts(): void {
   useEffect(() => {
     const onKey = (event: KeyboardEvent) => {
@@ -14,13 +20,18 @@ export function useTimelineShortcuts(): void {
       const key = event.key.toLowerCase();
       let handled = true;
       if (event.code === 'Space' && !ctrl) usePlayback.getState().toggle();
-      else if ((event.key === 'Delete' || event.key === 'Backspace') && !ctrl) deleteSelectedClips();
-      else if (ctrl && key === 'd') duplicateSelectedClips();
+      else if ((event.key === 'Delete' || event.key === 'Backspace') && !ctrl) deleteSelection();
+      else if (ctrl && key === 'd') duplicateSelection();
       else if (ctrl && key === 'c') copySelectedClips();
       else if (ctrl && key === 'v') pasteClipsAtPlayhead();
       else if (event.key === 'Home') jumpToStart();
-      else if (event.key === 'ArrowLeft' && !ctrl) stepFrames(-1);
-      else if (event.key === 'ArrowRight' && !ctrl) stepFrames(1);
+      else if (event.key === 'End') jumpToEnd();
+      else if ((event.key === 'ArrowLeft' || event.key === ',') && !ctrl) stepFrames(-1);
+      else if ((event.key === 'ArrowRight' || event.key === '.') && !ctrl) stepFrames(1);
+      else if (key === 'f' && !ctrl && !event.altKey) fitScene();
+      else if (key === 'h' && !ctrl && !event.altKey) toggleSelectedHidden();
+      else if (event.key === '?') useUi.getState().setShowShortcuts(!useUi.getState().showShortcuts);
+      else if (event.key === 'Escape' && useUi.getState().showShortcuts) useUi.getState().setShowShortcuts(false);
       else handled = false;
       if (handled) event.preventDefault();
     };
@@ -28,3 +39,23 @@ export function useTimelineShortcuts(): void {
     return () => window.removeEventListener('keydown', onKey);
   }, []);
 }
+
+/** What the Keyboard shortcuts panel lists. */
+export const SHORTCUTS: readonly { keys: string; what: string }[] = [
+  { keys: 'Space', what: 'Play / pause' },
+  { keys: 'Home / End', what: 'Jump to the start / the end of the scene' },
+  { keys: '← → or , .', what: 'Step back / forward one frame' },
+  { keys: 'F', what: 'Fit the scene in the timeline' },
+  { keys: 'Ctrl+wheel', what: 'Zoom the timeline around the pointer' },
+  { keys: 'Double-click a clip', what: 'Zoom the timeline to the clip' },
+  { keys: 'Delete', what: 'Delete the selected clips (or, with none, the selected objects)' },
+  { keys: 'Ctrl+D', what: 'Duplicate the selected clips (or, with none, the selected objects)' },
+  { keys: 'Ctrl+C / Ctrl+V', what: 'Copy clips / paste them at the playhead' },
+  { keys: 'Alt while dragging', what: 'Place a clip without snapping' },
+  { keys: 'W / E / R', what: 'Move / rotate / scale the selected object with the gizmo' },
+  { keys: 'H', what: 'Hide or show the selected objects' },
+  { keys: 'Ctrl+Z / Ctrl+Shift+Z, Ctrl+Y', what: 'Undo / redo' },
+  { keys: 'Ctrl+S', what: 'Save the scene as a file' },
+  { keys: 'Ctrl+Shift+C', what: 'Copy a link to the scene' },
+  { keys: '?', what: 'Show or hide this list' },
+];

@@ -14,6 +14,7 @@ import { loadCustomModel } from './custom-models';
 import { createFfdUniforms, patch } from './ffd-material';
 import { LatticeCage } from './LatticeCage';
 import type { MeshRegistry } from './mesh-registry';
+import { gizmoEngaged } from './TransformGizmo';
 
 const CLICK_SLOP_PX = 4;
 export const PLACEHOLDER_COLOR = '#9ea3ab';
@@ -61,7 +62,7 @@ export function CustomModelMesh({ object, selected, registry }: Props) {
   }, [surfaces, depth, geometry, placeholder]);
 
   const onClick = (event: ThreeEvent<MouseEvent>) => {
-    if (event.delta > CLICK_SLOP_PX) return;
+    if (event.delta > CLICK_SLOP_PX || gizmoEngaged()) return;
     event.stopPropagation();
     useUi.getState().selectObject(object.id, event.shiftKey);
   };
@@ -76,6 +77,7 @@ export function CustomModelMesh({ object, selected, registry }: Props) {
       castShadow
       receiveShadow
       onClick={onClick}
+      visible={!object.hidden}
       userData={{ placeholder }}
     >
       {selected && showLattice && <LatticeCage box={box} uniforms={uniforms} />}

@@ -9,6 +9,7 @@ import { useUi } from '../../store/ui-store';
 import { createFfdMaterials } from './ffd-material';
 import { LatticeCage } from './LatticeCage';
 import type { MeshRegistry } from './mesh-registry';
+import { gizmoEngaged } from './TransformGizmo';
 
 const CLICK_SLOP_PX = 4;
 
@@ -43,7 +44,7 @@ export function ObjectMesh({ object, selected, registry }: Props) {
   }, [materials]);
 
   const onClick = (event: ThreeEvent<MouseEvent>) => {
-    if (event.delta > CLICK_SLOP_PX) return; // an orbit drag, not a click
+    if (event.delta > CLICK_SLOP_PX || gizmoEngaged()) return; // an orbit drag, not a click
     event.stopPropagation();
     useUi.getState().selectObject(object.id, event.shiftKey);
   };
@@ -58,6 +59,7 @@ export function ObjectMesh({ object, selected, registry }: Props) {
       castShadow={!isFloor}
       receiveShadow
       onClick={onClick}
+      visible={!object.hidden}
     >
       {selected && showLattice && <LatticeCage box={box} uniforms={materials.uniforms} />}
     </mesh>

@@ -7,6 +7,7 @@ export function OrbitCamera() {
   const camera = useThree((state) => state.camera);
   const element = useThree((state) => state.gl.domElement);
   const invalidate = useThree((state) => state.invalidate);
+  const set = useThree((state) => state.set);
   useEffect(() => {
     const controls = new OrbitControls(camera, element);
     controls.target.set(0, 1.2, 0);
@@ -16,10 +17,13 @@ export function OrbitCamera() {
     controls.update();
     const onChange = () => invalidate();
     controls.addEventListener('change', onChange);
+    // Shared through r3f's state, so the transform gizmo can pause orbiting while it drags.
+    set({ controls });
     return () => {
+      set({ controls: null });
       controls.removeEventListener('change', onChange);
       controls.dispose();
     };
-  }, [camera, element, invalidate]);
+  }, [camera, element, invalidate, set]);
   return null;
 }

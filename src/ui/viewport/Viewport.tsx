@@ -1,7 +1,10 @@
 import { Canvas } from '@react-three/fiber';
-import { Suspense, useState } from 'react';
+import { Suspense, useEffect, useState } from 'react';
 import { useScene } from '../../store/scene-store';
-import { useUi } from '../../store/ui-store';
+import { useUi, type GizmoMode } from '../../store/ui-store';
+import { TransformGizmo, gizmoEngaged } from './TransformGizmo';
+
+const GIZMO_NAMES: Record<GizmoMode, string> = { translate: 'Move', rotate: 'Rotate', scale: 'Scale' };
 import { MeshRegistry } from './mesh-registry';
 import { CustomModelMesh } from './CustomModelMesh';
 import { ObjectMesh } from './ObjectMesh';
@@ -12,6 +15,19 @@ export function Viewport() {
   const objects = useScene((state) => state.doc.objects);
   const selectedId = useUi((state) => state.selectedObjectIds[0] ?? null);
   const [registry] = useState(() => new MeshRegistry());
+  const selected = objects.find((o) => o.id === selectedId);
+  const mode = useUi((state) => state.gizmoMode);
+  useEffect(() => {
+    const modes: Record<string, GizmoMode> = { w: 'translate', e: 'rotate', r: 'scale' };
+    const onKey = (event: KeyboardEvent) => {
+      const target = event.target as HTMLElement | null;
+      if (event.ctrlKey || event.metaKey || event.altKey || target?.closest('input, textarea, select')) return;
+      const next = modes[event.key.toLowerCase()];
+      if (next) useUi.getState().setGizmoMode(next);
+    };
+    window.addEventListener('keydown', onKey);
+    return () => window.removeEventListener('keydown', onKey);
+  }, []);
   return (
     <div className="viewport" data-testid="viewport">
       <Canvas
@@ -21,7 +37,7 @@ export function Viewport() {
         // preserveDrawingBuffer keeps the last frame readable (pixel checks, snapshots).
         gl={{ preserveDrawingBuffer: true, antialias: true }}
         camera={{ position: [0, 2.8, 7.8], fov: 45, near: 0.1, far: 200 }}
-        onPointerMissed={() => useUi.getState().selectObject(null)}
+        onPointerMissed={() => !gizmoEngaged() && useUi.getState().selectObject(null)}
       >
         <color attach="background" args={['#eef1f5']} />
         <hemisphereLight args={['#ffffff', '#8d8a80', 1.1]} />
@@ -44,9 +60,19 @@ export function Viewport() {
             ),
           )}
         </Suspense>
+        {selected && !selected.hidden && <TransformGizmo key={selected.id} object={selected} />}
         <PoseDriver registry={registry} />
         <OrbitCamera />
       </Canvas>
+      {selected && !selected.hidden && (
+        <div className="gizmo-modes" role="toolbar" aria-label="Gizmo">
+          {(['translate', 'rotate', 'scale'] as const).map((m, i) => (
+            <button key={m} type="button" aria-pressed={mode === m} onClick={() => useUi.getState().setGizmoMode(m)} title={`${GIZMO_NAMES[m]} ${selected.name} (${'WER'[i]})`}>
+              {GIZMO_NAMES[m]}
+            </button>
+          ))}
+        </div>
+      )}
     </div>
   );
 }
