@@ -103,7 +103,7 @@ describe('an element that cannot be repaired is dropped, with a warning naming i
 
   it('names the path and what was expected for wrong types', () => {
     expect(warningsOf(rawScene({ objects: [object('a', 'duck', { name: 5 })] }))).toEqual(['objects[0].name: expected text, got 5; dropped object "a"']);
-    expect(warningsOf(rawScene({ objects: [object('a', 'teapot')] }))).toEqual([expect.stringMatching(/^objects\[0\]\.model: expected "ball" or "duck" or "fish" or "floor" or "custom", got "teapot"; dropped object "a"$/)]);
+    expect(warningsOf(rawScene({ objects: [object('a', 'teapot')] }))).toEqual([expect.stringMatching(/^objects\[0\]\.model: expected "ball" or "duck" or "fish" or "floor" or .* or "custom", got "teapot"; dropped object "a"$/)]);
     expect(warningsOf(rawScene({ objects: [object('a', 'duck', { color: 'red' })] }))).toEqual([expect.stringMatching(/^objects\[0\]\.color: .*"#ff8800".*got "red"; dropped object "a"$/)]);
     expect(warningsOf(rawScene({ objects: [object('a', 'duck', { color: 'red', name: 5 })] }))).toEqual([expect.stringMatching(/^objects\[0\]\.name: .* \(and 1 more problem\); dropped object "a"$/)]);
   });
@@ -337,6 +337,7 @@ describe('a saved version-1 file (tests/unit/fixtures/version-1-saved.sway.json)
     expect(warnings).toEqual([]);
     expect(doc).toMatchObject(JSON.parse(text));
     expect(doc.tracks.find((t) => t.stylization === 'scale')!.clips[0]!.params.preserveVolume).toBe('off');
+    expect(doc.objects.every((o) => o.hidden === false)).toBe(true); // `hidden` came later, with a default
   });
 });
 

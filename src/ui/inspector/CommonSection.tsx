@@ -2,9 +2,8 @@
 // (Slow-in exposes End Speed, Slow-out Start Speed, None both), and the Animation Curve.
 import type { ResolvedCluster } from '../../engine/cluster';
 import type { Clip, CurvePoint, EasingMode } from '../../engine/schema';
-import { setClipDirection, setClipEasing } from '../../store/edits';
+import { isMixed, patchClipsEasing, setClipsDirection } from '../../store/multi-clip-edits';
 import { useScene } from '../../store/scene-store';
-import { patchEasing } from './clip-edits';
 import { CurvePlot } from './CurvePlot';
 import { Section, SelectField, SliderField, type Option } from './ParamFields';
 import { SPEED_RANGE } from '../fields/ranges';
@@ -26,10 +25,17 @@ export function exposedSpeeds(mode: EasingMode): { start: boolean; end: boolean 
   return { start: mode === 'slowOut' || mode === 'none', end: mode === 'slowIn' || mode === 'none' };
 }
 
-/** `curve`: the clip's Animation curve as it runs (engine clipCurve: Easing, and pauses from squash clips). */
-export function CommonSection({ clip, cluster, curve }: { clip: Clip; cluster: ResolvedCluster; curve: readonly CurvePoint[] }) {
+/**
+ * `clips`: the clips being edited, the active one first (its values are the ones shown); `curve`:
+ * the active clip's Animation curve as it runs (engine clipCurve: Easing, and pauses from squash clips).
+ */
+export function CommonSection({ clips, cluster, curve }: { clips: readonly Clip[]; cluster: ResolvedCluster; curve: readonly CurvePoint[] }) {
+  const clip = clips[0]!;
   const clipId = clip.id;
+  const ids = clips.map((c) => c.id);
   const { easing } = clip;
+  const mixed = (read: (c: Clip) => unknown) => isMixed(clips.map(read));
+  const subject = clips.length > 1 ? ` of ${clips.length} clips` : '';
   const speeds = exposedSpeeds(easing.mode);
   const apply = useScene.getState().apply;
 
@@ -42,8 +48,8 @@ export function CommonSection({ clip, cluster, curve }: { clip: Clip; cluster: R
             <button
               key={value}
               type="button"
-              aria-pressed={clip.direction === value}
-              onClick={() => apply((doc) => setClipDirection(doc, clipId, value))}
+              aria-pressed={!mixed((c) => c.direction) && clip.direction === value}
+              onClick={() => apply((doc) => setClipsDirection(doc, ids, value), `change Clip Direction${subject}`)}
             >
               {label}
             </button>
@@ -53,9 +59,10 @@ export function CommonSection({ clip, cluster, curve }: { clip: Clip; cluster: R
       <SelectField
         label="Easing"
         value={easing.mode}
+        mixed={mixed((c) => c.easing.mode)}
         options={EASING_OPTIONS}
         disabled={cluster.custom}
-        onChange={(mode) => apply((doc) => setClipEasing(doc, clipId, { ...easing, mode }))}
+        onChange={(mode) => apply((doc) => patchClipsEasing(doc, ids, { mode }), `change Easing${subject}`)}
       />
       {cluster.custom ? (
         <p className="hint">This track&apos;s node graph defines its own curve; Easing does not change it.</p>
@@ -65,20 +72,24 @@ export function CommonSection({ clip, cluster, curve }: { clip: Clip; cluster: R
             <SliderField
               label="Start Speed"
               value={easing.startSpeed}
+              mixed={mixed((c) => c.easing.startSpeed)}
               range={SPEED_RANGE}
               step={0.05}
               unit="×"
-              edit={(doc, startSpeed) => patchEasing(doc, clipId, { startSpeed })}
+              stepLabel={`change Start Speed${subject}`}
+              edit={(doc, startSpeed) => patchClipsEasing(doc, ids, { startSpeed })}
             />
           )}
           {speeds.end && (
             <SliderField
               label="End Speed"
               value={easing.endSpeed}
+              mixed={mixed((c) => c.easing.endSpeed)}
               range={SPEED_RANGE}
               step={0.05}
               unit="×"
-              edit={(doc, endSpeed) => patchEasing(doc, clipId, { endSpeed })}
+              stepLabel={`change End Speed${subject}`}
+              edit={(doc, endSpeed) => patchClipsEasing(doc, ids, { endSpeed })}
             />
           )}
         </>

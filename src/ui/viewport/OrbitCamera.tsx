@@ -10,6 +10,7 @@ export function OrbitCamera() {
   const camera = useThree((state) => state.camera);
   const element = useThree((state) => state.gl.domElement);
   const invalidate = useThree((state) => state.invalidate);
+  const set = useThree((state) => state.set);
   useEffect(() => {
     const controls = new OrbitControls(camera, element);
     controls.target.set(0, 1.2, 0);
@@ -20,11 +21,14 @@ export function OrbitCamera() {
     const onChange = () => invalidate();
     controls.addEventListener('change', onChange);
     orbitControls.current = controls;
+    // Shared through r3f's state, so the transform gizmo can pause orbiting while it drags.
+    set({ controls });
     return () => {
       if (orbitControls.current === controls) orbitControls.current = null;
+      set({ controls: null });
       controls.removeEventListener('change', onChange);
       controls.dispose();
     };
-  }, [camera, element, invalidate]);
+  }, [camera, element, invalidate, set]);
   return null;
 }
