@@ -1,6 +1,7 @@
 // Reads what the viewport drew: the WebGL canvas is copied into a 2D canvas (the renderer keeps
 // its drawing buffer) and pixels of a colour class are counted and located.
 import type { Page } from '@playwright/test';
+import { readFileSync } from 'node:fs';
 
 /** red: the ball; blue: the fish; amber: the lattice cage of the selected object; yellow: the duck demo's duck. */
 export type ColourClass = 'red' | 'blue' | 'amber' | 'yellow';
@@ -102,4 +103,17 @@ export async function openFile(page: Page, name: string, contents: string): Prom
   const chooser = page.waitForEvent('filechooser');
   await page.getByRole('button', { name: 'Open…' }).click();
   await (await chooser).setFiles({ name, mimeType: 'application/json', buffer: Buffer.from(contents) });
+}
+
+/**
+ * Opens the app on the first bundled demo (a rolling ball with a motion path and a rotate clip,
+ * a fish with a motion path and two bends: tests/e2e/fixtures/first-demo.json). The timeline
+ * tests written for it measure drags and snaps against its few clip edges, which the current
+ * demo's squash clips would add to.
+ */
+export async function openFirstDemo(page: Page): Promise<void> {
+  await openApp(page);
+  await openFile(page, 'first-demo.sway.json', readFileSync(new URL('./fixtures/first-demo.json', import.meta.url), 'utf8'));
+  await page.waitForFunction(() => (document.querySelector('input[aria-label="Scene name"]') as HTMLInputElement | null)?.value === 'First demo');
+  await nextFrames(page, 3);
 }

@@ -1,7 +1,7 @@
 // Several clips selected: the inspector edits every one of the active clip's kind, as one undo step,
 // showing "—" where they differ; a click inside the selection makes that clip the active one.
 import { expect, test, type Locator, type Page } from '@playwright/test';
-import { findColour, nextFrames, openApp, setTime } from './canvas';
+import { findColour, nextFrames, openApp, setTime, openFirstDemo } from './canvas';
 
 const inspector = (page: Page) => page.getByRole('complementary', { name: 'Inspector' });
 const bendFactor = (page: Page) => inspector(page).getByLabel('Bend Factor', { exact: true });
@@ -72,7 +72,7 @@ test('three Bend clips take one Bend Factor together, and one Ctrl+Z restores al
 });
 
 test('a click inside a selection makes that clip the one shown; other kinds are named, not edited', async ({ page }) => {
-  await openApp(page);
+  await openFirstDemo(page);
   await page.getByRole('button', { name: 'Bend »' }).click();
   await page.getByRole('button', { name: 'Bend «' }).click({ modifiers: ['Shift'] });
   await page.getByRole('button', { name: 'Rotate »' }).click({ modifiers: ['Shift'] });

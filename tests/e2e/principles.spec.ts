@@ -49,7 +49,7 @@ test('the duck demo: anticipation bends it back before the dash, follow through 
   await openApp(page);
   await page.getByRole('button', { name: 'Scene ▾' }).click();
   await page.getByRole('menuitem', { name: /Duck dash/ }).click();
-  await expect(page.getByText('Duck dash (paper Figure 2 a–c)')).toBeVisible();
+  await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue('Duck dash (paper Figure 2 a–c)');
   await setTime(page, 0);
   await waitForColour(page, 'yellow'); // the duck's model loads when the scene first needs it
   const rest = await findColour(page, 'yellow');

@@ -98,7 +98,7 @@ test('reload brings the autosaved scene back, without the undo history', async (
   // The demo it replaced is kept too, and can be opened again from Recent scenes.
   await page.getByRole('button', { name: 'Scene ▾' }).click();
   await expect(page.getByRole('menuitem', { name: /Ball only/ })).toBeDisabled();
-  await page.getByRole('menuitem', { name: /Bouncing ball/ }).click();
+  await page.getByRole('menuitem', { name: /^Bouncing ball \(paper/ }).click();
   await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue(/Bouncing ball/);
   await expect(objectsPanel(page).getByRole('button', { name: /^Fish/ })).toHaveCount(1);
 });

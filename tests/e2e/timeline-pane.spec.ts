@@ -1,7 +1,7 @@
 // The timeline scrolls and zooms inside its own pane; clips past the scene's end; tiny clips; the
 // timeline's keyboard shortcuts. As a person: mouse, keyboard and what is on screen.
 import { expect, test, type Page } from '@playwright/test';
-import { laneGeometry, nextFrames, openApp } from './canvas';
+import { laneGeometry, nextFrames, openApp, openFirstDemo } from './canvas';
 
 const readout = (page: Page) => page.getByRole('status', { name: 'Current time' });
 const body = (page: Page) => page.locator('.tl-body');
@@ -113,7 +113,7 @@ test('a clip dragged past the scene’s end is drawn outside and the scene can b
 });
 
 test('a tiny clip keeps grabbable edges, names itself in a tooltip, and a double-click zooms to it', async ({ page }) => {
-  await openApp(page);
+  await openFirstDemo(page);
   // Trim the first Bend clip (0.5–1.5 s) to 0.1 s by typing its duration.
   await page.getByRole('button', { name: 'Bend »' }).click();
   const duration = page.getByLabel('Duration', { exact: true });

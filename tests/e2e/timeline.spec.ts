@@ -1,5 +1,5 @@
 import { expect, test, type Locator, type Page } from '@playwright/test';
-import { findColour, laneGeometry, nextFrames, openApp, setTime } from './canvas';
+import { findColour, laneGeometry, nextFrames, openApp, setTime, openFirstDemo } from './canvas';
 
 async function centre(locator: Locator) {
   await locator.scrollIntoViewIfNeeded();
@@ -20,7 +20,7 @@ async function drag(page: Page, from: { x: number; y: number }, to: { x: number;
 const row = (page: Page, name: string) => page.locator('.object-row', { has: page.locator('.row-name', { hasText: new RegExp(`^${name}$`) }) });
 
 test('drag the Scale preset onto the ball, move it, trim it, undo twice; scrubbing moves the ball', async ({ page }) => {
-  await openApp(page);
+  await openFirstDemo(page);
   await setTime(page, 1.5);
   const plain = await findColour(page, 'red');
   const { left, zoom } = await laneGeometry(page);
@@ -72,7 +72,7 @@ test('drag the Scale preset onto the ball, move it, trim it, undo twice; scrubbi
 });
 
 test('a move that would overlap is refused visibly; Alt turns snapping off', async ({ page }) => {
-  await openApp(page);
+  await openFirstDemo(page);
   const { left, zoom } = await laneGeometry(page);
   const reverse = page.getByRole('button', { name: 'Bend «' });
   const start = (await reverse.boundingBox())!.x;
@@ -102,7 +102,7 @@ test('a move that would overlap is refused visibly; Alt turns snapping off', asy
 });
 
 test('the + menu adds clips, rows rename, collapse and mute, and groups animate every member', async ({ page }) => {
-  await openApp(page);
+  await openFirstDemo(page);
   await page.getByRole('button', { name: 'Add clip to Ball' }).click();
   await page.getByRole('menuitem', { name: 'Rotate' }).click();
   // The ball's rotate track is busy at 0 s, so the new clip gets a track of its own.
