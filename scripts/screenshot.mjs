@@ -15,10 +15,10 @@ try {
   await page.goto(`http://127.0.0.1:${port}/`);
   await page.waitForTimeout(3000);
   const ruler = await page.getByRole('slider', { name: 'Time' }).boundingBox();
-  const zoom = Number(await page.getByRole('slider', { name: 'Zoom' }).inputValue());
+  const zoom = Number(await page.locator('.tl-body').getAttribute('data-zoom'));
   // The ruler's lane starts after the 210 px row headers.
-  await page.mouse.click(ruler.x + 210 + Number(process.env.SHOT_TIME ?? 1.3) * zoom, ruler.y + ruler.height / 2);
-  await page.getByRole('button', { name: 'Bend »' }).click();
+  await page.mouse.click(ruler.x + 210 + Number(process.env.SHOT_TIME ?? 23 / 30) * zoom, ruler.y + ruler.height / 2);
+  await page.getByRole('button', { name: 'Squash »' }).first().click();
   await page.waitForTimeout(1000);
   await page.screenshot({ path: 'docs/screenshot.png' });
   await browser.close();
