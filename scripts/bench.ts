@@ -2,6 +2,7 @@
 // Built for Node by Vite (see package.json) so it runs the same TypeScript modules as the app.
 import { AnimationClip, AnimationMixer, Object3D, QuaternionKeyframeTrack, VectorKeyframeTrack } from 'three';
 import { evaluate } from '../src/engine/evaluate';
+import { compileScene } from '../src/engine/compile';
 import { deformPositions, LATTICE_FLOATS, type LatticeBox } from '../src/engine/ffd';
 import { bakePath } from '../src/engine/path';
 import type { SceneDoc } from '../src/engine/schema';
@@ -152,3 +153,24 @@ const helixResult = parseScene({
 if (!helixResult.ok) throw new Error(helixResult.errors.join('\n'));
 const helixDoc = helixResult.doc;
 report('evaluate paths stress', measure([(i) => evaluate(helixDoc, frameTime(helixDoc)(i))])[0]!);
+
+// Hostile and huge documents: the duplicate-id repair is linear, and a scene at the clip limit
+// restores and compiles in bounded time.
+function clipsScene(tracks: number, perTrack: number, id: (t: number, c: number) => string): Record<string, unknown> {
+  return {
+    format: 'sway-scene', version: 1, settings: { fps: 30, duration: 1000 },
+    objects: [{ id: 'a', name: 'a', model: 'duck' }],
+    tracks: Array.from({ length: tracks }, (_, t) => ({
+      id: `t${t}`, target: { kind: 'object', id: 'a' }, stylization: 'bend',
+      clips: Array.from({ length: perTrack }, (_, c) => ({ id: id(t, c), start: c * 0.5, duration: 0.4, params: { bendFactor: 0.3 } })),
+    })),
+  };
+}
+const duplicates = JSON.stringify(clipsScene(10, 2000, () => 'c'));
+const atLimit = JSON.stringify(clipsScene(10, 2000, (t, c) => `c${t}-${c}`));
+report('restore 20k duplicate ids', measure([() => parseScene(duplicates)], 1, 5, 1)[0]!);
+report('restore at the clip limit', measure([() => parseScene(atLimit)], 1, 5, 1)[0]!);
+const limitResult = parseScene(atLimit);
+if (!limitResult.ok) throw new Error(limitResult.errors.join('\n'));
+const limitDoc = limitResult.doc;
+report('compile at the clip limit', measure([() => compileScene(limitDoc)], 1, 5, 1)[0]!);

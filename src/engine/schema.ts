@@ -19,6 +19,8 @@ export const LIMITS = {
   graphNodes: 64,
   tracks: 2000,
   clipsPerTrack: 2000,
+  /** Clips in the whole scene: what the app serves responsively, and what Save's compact text keeps under the byte limit. */
+  clips: 20_000,
   curvePoints: 64,
   nameLength: 120,
   durationSeconds: 3600,

@@ -1,8 +1,12 @@
 // Scenes travel as files: one JSON document each.
 import type { SceneDoc } from '../engine/schema';
 
+/**
+ * The scene as Save writes it: compact JSON (about half the size of pretty-printed), so a scene
+ * within the document limits always saves under the size limit that Open… reads.
+ */
 export function serializeScene(doc: SceneDoc): string {
-  return `${JSON.stringify(doc, null, 2)}\n`;
+  return `${JSON.stringify(doc)}\n`;
 }
 
 /** `<scene name>.sway.json`, the name as written less what file systems refuse. */

@@ -34,7 +34,7 @@ export type MigrationResult = { ok: true; doc: RawDoc } | { ok: false; error: st
 export function migrate(doc: RawDoc, list: readonly Migration[] = MIGRATIONS, current = SCENE_VERSION): MigrationResult {
   const version = doc.version;
   if (typeof version !== 'number' || !Number.isInteger(version) || version < 1) {
-    return { ok: false, error: `version: expected a whole number from 1 to ${current}, got ${JSON.stringify(version) ?? 'nothing'}` };
+    return { ok: false, error: `version: expected a whole number from 1 to ${current}, got ${typeof version === 'number' ? String(version) : (JSON.stringify(version) ?? 'nothing')}` };
   }
   if (version > current) {
     return { ok: false, error: `version: this document is version ${version}, made by a newer Sway; this one reads up to version ${current}` };

@@ -33,7 +33,8 @@ import { repairDuplicateIds } from './repair-ids';
 export const MAX_DOCUMENT_BYTES = 8 * 1024 * 1024;
 
 export type ParseResult =
-  | { ok: true; doc: SceneDoc; warnings: string[] }
+  /** `repairs`: how many repairs there were; `warnings` lists the first 1,000 and counts the rest in its last line. */
+  | { ok: true; doc: SceneDoc; warnings: string[]; repairs: number }
   | { ok: false; errors: string[] };
 
 const MAX_ERRORS = 50;
@@ -62,6 +63,9 @@ class Report {
     if (this.warnings.length < MAX_WARNINGS) this.warnings.push(message);
     else this.unlisted++;
   }
+  get count(): number {
+    return this.warnings.length + this.unlisted;
+  }
   finish(): string[] {
     return this.unlisted ? [...this.warnings, `… and ${this.unlisted} more repairs`] : this.warnings;
   }
@@ -88,8 +92,9 @@ const NESTED_LIMITS: readonly [list: 'groups' | 'paths' | 'graphs' | 'tracks', k
 function parseUnsafe(input: unknown): ParseResult {
   let raw = input;
   if (typeof input === 'string') {
-    if (input.length > MAX_DOCUMENT_BYTES) {
-      return fail([`(document): is ${(input.length / 1048576).toFixed(1)} MB, more than the ${MAX_DOCUMENT_BYTES / 1048576} MB a scene may be`]);
+    const bytes = utf8Length(input, MAX_DOCUMENT_BYTES);
+    if (bytes > MAX_DOCUMENT_BYTES) {
+      return fail([`(document): is ${(bytes / 1048576).toFixed(1)} MB, more than the ${MAX_DOCUMENT_BYTES / 1048576} MB a scene may be`]);
     }
     try {
       raw = JSON.parse(input);
@@ -117,11 +122,13 @@ function parseUnsafe(input: unknown): ParseResult {
       if (Array.isArray(nested) && nested.length > max) limitErrors.push(`${listName}[${index}].${key}: expected at most ${max} items, got ${nested.length}`);
     });
   }
+  const clipCount = lists.tracks.reduce((n: number, track) => n + (isRecord(track) && Array.isArray(track.clips) ? track.clips.length : 0), 0);
+  if (clipCount > LIMITS.clips) limitErrors.push(`tracks: ${clipCount} clips in all, more than the ${LIMITS.clips} a scene may have`);
   if (limitErrors.length) return fail(limitErrors);
 
   const report = new Report();
   const top = migrated.doc;
-  const name = restoreField(z.string().max(LIMITS.nameLength), top.name, 'Untitled', ['name'], report);
+  const name = safeName(restoreField(z.string().max(LIMITS.nameLength), top.name, 'Untitled', ['name'], report), 'name', report);
   const settings = restoreSettings(top.settings, report);
   const objects = restoreList(objectSchema, lists.objects, 'objects', 'object', report);
   const groups = restoreList(groupSchema, lists.groups, 'groups', 'group', report);
@@ -129,6 +136,9 @@ function parseUnsafe(input: unknown): ParseResult {
   // A parametric shape's vertices are its parameters' to make, whatever the file says.
   for (const entry of paths) if (entry.item.shape) entry.item.points = shapePoints(entry.item.shape);
   const graphs = restoreList(graphSchema, lists.graphs, 'graphs', 'graph', report);
+  for (const [list, label] of [[objects, 'objects'], [groups, 'groups'], [paths, 'paths'], [graphs, 'graphs']] as const) {
+    for (const entry of list as readonly Entry<{ name: string }>[]) entry.item.name = safeName(entry.item.name, `${label}[${entry.index}].name`, report);
+  }
   repairDuplicateIds({ objects, groups, paths, graphs }, report);
 
   const doc: SceneDoc = {
@@ -149,7 +159,36 @@ function parseUnsafe(input: unknown): ParseResult {
   });
   repairDuplicateIds({ tracks }, report);
   doc.tracks = tracks.map((e) => e.item);
-  return { ok: true, doc, warnings: report.finish() };
+  return { ok: true, doc, warnings: report.finish(), repairs: report.count };
+}
+
+/** UTF-8 byte length of `text` (beyond `cap` characters it is over the limit anyway: its length will do). */
+function utf8Length(text: string, cap: number): number {
+  if (text.length > cap) return text.length;
+  if (text.length * 3 <= cap) return text.length; // even all three-byte characters would fit
+  let bytes = 0;
+  for (let i = 0; i < text.length; i++) {
+    const code = text.charCodeAt(i);
+    if (code < 0x80) bytes += 1;
+    else if (code < 0x800) bytes += 2;
+    else if (code >= 0xd800 && code < 0xdc00) {
+      bytes += 4; // a surrogate pair: one four-byte character
+      i++;
+    } else bytes += 3;
+  }
+  return bytes;
+}
+
+/**
+ * Control characters and bidirectional overrides can disguise a name (U+202E turns "gnp.exe" into
+ * "exe.png"); they are taken out, with a warning.
+ */
+// eslint-disable-next-line no-control-regex
+const UNSAFE_NAME = /[\u0000-\u001f\u007f-\u009f\u061c\u200e\u200f\u202a-\u202e\u2066-\u2069]/g;
+function safeName(name: string, where: string, report: Report): string {
+  const cleaned = name.replace(UNSAFE_NAME, '');
+  if (cleaned !== name) report.warn(`${where}: held ${name.length - cleaned.length} control or text-direction character${name.length - cleaned.length === 1 ? '' : 's'}; removed`);
+  return cleaned;
 }
 
 function fail(errors: string[]): ParseResult {
@@ -284,6 +323,10 @@ function restoreClip(paramsSchema: z.ZodObject, raw: unknown, where: JsonPath, r
     return null;
   }
   const clip = result.data;
+  if (clip.start + clip.duration > LIMITS.durationSeconds) {
+    report.warn(`${formatPath([...where, 'duration'])}: the clip would end at ${clip.start + clip.duration}s, after the ${LIMITS.durationSeconds}s a scene may last; dropped clip "${clip.id}"`);
+    return null;
+  }
   const params = restoreParams(paramsSchema, clip.params, [...where, 'params'], report);
   if (!params.ok) {
     report.warn(`${params.problem}; dropped clip "${clip.id}"`);

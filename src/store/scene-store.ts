@@ -13,6 +13,8 @@ export interface LoadReport {
   source: string;
   errors: string[];
   warnings: string[];
+  /** How many repairs there were (the warnings list stops at 1,000), when it is not the list's length. */
+  repairs?: number;
 }
 
 export type Edit = (doc: SceneDoc) => SceneDoc;
@@ -112,7 +114,7 @@ export const useScene = create<SceneState>()((set, get) => ({
       doc: result.doc,
       past: pushed(past, doc, `open ${source}`),
       future: [],
-      loadReport: result.warnings.length ? { source, errors: [], warnings: result.warnings } : null,
+      loadReport: result.warnings.length ? { source, errors: [], warnings: result.warnings, repairs: result.repairs } : null,
     });
     return true;
   },

@@ -71,3 +71,22 @@ test('a huge file is refused before it is read; objects with an unknown model or
   await expect(objects.getByRole('button', { name: /^Floor/ })).toHaveCount(1);
   await expect(objects.getByRole('button', { name: /^(Ball|Fish)/ })).toHaveCount(0);
 });
+
+test('a file with 2,000 repairs lists the first 20, counts the rest, and Dismiss is in reach without scrolling', async ({ page }) => {
+  await openApp(page);
+  const clips = Array.from({ length: 2000 }, (_, i) => ({ id: `c${i}`, start: i * 0.5, duration: 0.4, params: { bendFactor: 50 } }));
+  const scene = {
+    format: 'sway-scene', version: 1, name: 'Many repairs', settings: { fps: 30, duration: 1000 },
+    objects: [{ id: 'duck', name: 'Duck', model: 'duck' }],
+    tracks: [{ id: 't', target: { kind: 'object', id: 'duck' }, stylization: 'bend', clips }],
+  };
+  await openFile(page, 'many.json', JSON.stringify(scene));
+  const report = page.getByRole('status').filter({ hasText: 'Opened' });
+  await expect(report).toContainText('Opened “many.json” with 2000 repairs.');
+  await expect(report.locator('li')).toHaveCount(20);
+  await expect(report).toContainText('… and 1980 more');
+  const dismiss = report.getByRole('button', { name: 'Dismiss' });
+  await expect(dismiss).toBeInViewport();
+  await dismiss.click();
+  await expect(report).toHaveCount(0);
+});

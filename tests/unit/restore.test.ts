@@ -2,6 +2,7 @@
 // safely can (with a warning) and otherwise names what is wrong by JSON path.
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
+import { serializeScene } from '../../src/io/files';
 import { MAX_DOCUMENT_BYTES, parseScene, type ParseResult } from '../../src/io/restore';
 import { evaluate } from '../../src/engine/evaluate';
 import { presetGraph } from '../../src/engine/cluster';
@@ -466,4 +467,58 @@ describe('fuzz', () => {
       expect(acceptedCount).toBeGreaterThan(10); // the fuzz must reach the repair and evaluate paths
     }, 30_000);
   }
+});
+
+describe('hostile and huge documents', () => {
+  /** A valid scene with `tracks` × `perTrack` clips on one duck; clip ids from `id`. */
+  function manyClips(tracks: number, perTrack: number, id = (t: number, c: number) => `c${t}-${c}`): Raw {
+    return rawScene({
+      objects: [object('a')],
+      tracks: Array.from({ length: tracks }, (_, t) => track(`t${t}`, 'bend', 'a', Array.from({ length: perTrack }, (_, c) => linearClip(id(t, c), c * 0.5, 0.4, { bendFactor: 0.3 })))),
+    });
+  }
+
+  it('repairs 20,000 copies of one clip id in linear time, listing the first 1,000 repairs and counting the rest', () => {
+    const { doc, warnings } = accepted(manyClips(10, 2000, () => 'c'));
+    const ids = doc.tracks.flatMap((t) => t.clips.map((c) => c.id));
+    expect(new Set(ids).size).toBe(20_000);
+    expect(warnings).toHaveLength(1001);
+    expect(warnings[1000]).toBe('… and 18999 more repairs');
+  });
+
+  it('refuses more clips than the scene limit before reading any of them', () => {
+    expect(errorsOf(manyClips(11, 2000, () => 'c'))).toEqual(['tracks: 22000 clips in all, more than the 20000 a scene may have']);
+  });
+
+  it('a scene at the clip limit saves as text that Open accepts', () => {
+    const doc = accepted(manyClips(10, 2000)).doc;
+    const text = serializeScene(doc);
+    expect(new TextEncoder().encode(text).length).toBeLessThan(MAX_DOCUMENT_BYTES);
+    expect(accepted(text).doc).toEqual(doc);
+  });
+
+  it('counts the size limit in bytes, not characters', () => {
+    const euros = '€'.repeat(3 * 1024 * 1024); // 3 M characters, 9 MB of UTF-8
+    expect(errorsOf(euros)).toEqual(['(document): is 9.0 MB, more than the 8 MB a scene may be']);
+  });
+
+  it('drops a clip that would end after the longest a scene may last', () => {
+    const { doc, warnings } = accepted(withBend((d) => { d.tracks[0]!.clips = [linearClip('late', 3000, 1000, {})]; }));
+    expect(doc.tracks[0]!.clips).toEqual([]);
+    expect(warnings).toEqual(['tracks[0].clips[0].duration: the clip would end at 4000s, after the 3600s a scene may last; dropped clip "late"']);
+  });
+
+  it('takes control and text-direction characters out of names, with a warning', () => {
+    const { doc, warnings } = accepted(rawScene({ name: 'Scene\u0007', objects: [object('a', 'duck', { name: 'gnp\u202Eexe.duck' })] }));
+    expect(doc.objects[0]!.name).toBe('gnpexe.duck');
+    expect(doc.name).toBe('Scene');
+    expect(warnings).toEqual([
+      'name: held 1 control or text-direction character; removed',
+      'objects[0].name: held 1 control or text-direction character; removed',
+    ]);
+  });
+
+  it('names an infinite version for what it is', () => {
+    expect(errorsOf('{"format": "sway-scene", "version": 1e999, "objects": []}')).toEqual(['version: expected a whole number from 1 to 1, got Infinity']);
+  });
 });
