@@ -1,4 +1,5 @@
 import { defineConfig } from 'vitest/config';
+import type { Plugin } from 'vite';
 import react from '@vitejs/plugin-react';
 import { fileURLToPath } from 'node:url';
 
@@ -17,8 +18,28 @@ const timerClock = {
   },
 };
 
+/**
+ * The built page's Content-Security-Policy: only its own scripts (no inline script, no eval);
+ * models, textures and share-link data come as blob: and data: URLs. Only for the build: the dev
+ * server injects an inline script for React's fast refresh.
+ */
+const contentSecurityPolicy: Plugin = {
+  name: 'sway-content-security-policy',
+  apply: 'build',
+  transformIndexHtml: () => [
+    {
+      tag: 'meta',
+      attrs: {
+        'http-equiv': 'Content-Security-Policy',
+        content: "default-src 'self'; script-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:; connect-src 'self' data: blob:; worker-src 'self' blob:; object-src 'none'; base-uri 'self'; form-action 'none'",
+      },
+      injectTo: 'head-prepend',
+    },
+  ],
+};
+
 export default defineConfig({
-  plugins: [react(), timerClock],
+  plugins: [react(), timerClock, contentSecurityPolicy],
   optimizeDeps: { rolldownOptions: { plugins: [timerClock] } },
   base: './',
   build: {
