@@ -166,9 +166,9 @@ function clipsScene(tracks: number, perTrack: number, id: (t: number, c: number)
     })),
   };
 }
-const duplicates = JSON.stringify(clipsScene(10, 2000, () => 'c'));
-const atLimit = JSON.stringify(clipsScene(10, 2000, (t, c) => `c${t}-${c}`));
-report('restore 20k duplicate ids', measure([() => parseScene(duplicates)], 1, 5, 1)[0]!);
+const duplicates = JSON.stringify(clipsScene(8, 2000, () => 'c'));
+const atLimit = JSON.stringify(clipsScene(8, 2000, (t, c) => `c${t}-${c}`));
+report('restore 16k duplicate ids', measure([() => parseScene(duplicates)], 1, 5, 1)[0]!);
 report('restore at the clip limit', measure([() => parseScene(atLimit)], 1, 5, 1)[0]!);
 const limitResult = parseScene(atLimit);
 if (!limitResult.ok) throw new Error(limitResult.errors.join('\n'));

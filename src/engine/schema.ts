@@ -20,7 +20,7 @@ export const LIMITS = {
   tracks: 2000,
   clipsPerTrack: 2000,
   /** Clips in the whole scene: what the app serves responsively, and what Save's compact text keeps under the byte limit. */
-  clips: 20_000,
+  clips: 16_000,
   curvePoints: 64,
   nameLength: 120,
   durationSeconds: 3600,

@@ -478,20 +478,21 @@ describe('hostile and huge documents', () => {
     });
   }
 
-  it('repairs 20,000 copies of one clip id in linear time, listing the first 1,000 repairs and counting the rest', () => {
-    const { doc, warnings } = accepted(manyClips(10, 2000, () => 'c'));
+  it('repairs 16,000 copies of one clip id in linear time, listing the first 1,000 repairs and counting the rest', () => {
+    const { doc, warnings, repairs } = accepted(manyClips(8, 2000, () => 'c'));
     const ids = doc.tracks.flatMap((t) => t.clips.map((c) => c.id));
-    expect(new Set(ids).size).toBe(20_000);
+    expect(new Set(ids).size).toBe(16_000);
     expect(warnings).toHaveLength(1001);
-    expect(warnings[1000]).toBe('… and 18999 more repairs');
+    expect(warnings[1000]).toBe('… and 14999 more repairs');
+    expect(repairs).toBe(15_999);
   });
 
   it('refuses more clips than the scene limit before reading any of them', () => {
-    expect(errorsOf(manyClips(11, 2000, () => 'c'))).toEqual(['tracks: 22000 clips in all, more than the 20000 a scene may have']);
+    expect(errorsOf(manyClips(9, 2000, () => 'c'))).toEqual(['tracks: 18000 clips in all, more than the 16000 a scene may have']);
   });
 
-  it('a scene at the clip limit saves as text that Open accepts', () => {
-    const doc = accepted(manyClips(10, 2000)).doc;
+  it('a scene at the clip limit, with the longest ids and full parameters, saves as text that Open accepts', () => {
+    const doc = accepted(manyClips(8, 2000, (t, c) => `${'x'.repeat(52)}-${t}-${String(c).padStart(4, '0')}`)).doc;
     const text = serializeScene(doc);
     expect(new TextEncoder().encode(text).length).toBeLessThan(MAX_DOCUMENT_BYTES);
     expect(accepted(text).doc).toEqual(doc);
