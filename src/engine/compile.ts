@@ -3,7 +3,7 @@
 // once per target object, tracks ordered by phase, and one reusable frame per object.
 // Compiled once per document object (documents are immutable; an edit makes a new one).
 import { Euler, Quaternion, Vector3 } from 'three';
-import { trackCluster } from './cluster';
+import { trackCluster, type ResolvedCluster } from './cluster';
 import { packCurve, type PackedCurve } from './curve';
 import { LATTICE_FLOATS, type LatticeBox } from './ffd';
 import { LatticeAccumulator } from './lattice-accumulator';
@@ -84,7 +84,7 @@ export function compileScene(doc: SceneDoc): CompiledScene {
 
   // Phase 0: each clip's curve by its Effect's rule (a Custom Effect node uses the curve as drawn,
   // §5.3), then the Effects that rewrite other tracks' curves (squash pauses, §5.2).
-  const live: { track: Track; targets: Int32Array; sites: CurveSite[] }[] = [];
+  const live: { track: Track; cluster: ResolvedCluster; targets: Int32Array; sites: CurveSite[] }[] = [];
   for (const track of doc.tracks) {
     if (track.muted || track.clips.length === 0) continue;
     const memberIds = track.target.kind === 'object' ? [track.target.id] : (groups.get(track.target.id) ?? []);
@@ -99,7 +99,7 @@ export function compileScene(doc: SceneDoc): CompiledScene {
       clip,
       points: sortedPoints(cluster.custom ? cluster.curve : effect.curve({ points: cluster.curve, clip, siblings, index })),
     }));
-    live.push({ track, targets, sites });
+    live.push({ track, cluster, targets, sites });
   }
   const allSites = live.flatMap((l) => l.sites);
   for (const stylization of STYLIZATIONS) {
@@ -109,8 +109,7 @@ export function compileScene(doc: SceneDoc): CompiledScene {
     if (mine.length) effect.rewriteCurves(mine, allSites);
   }
 
-  const tracks: CompiledTrack[] = live.map(({ track, targets, sites }) => {
-    const cluster = trackCluster(doc, track);
+  const tracks: CompiledTrack[] = live.map(({ track, cluster, targets, sites }) => {
     const action = actionModule(cluster.action);
     const clips = sites.map(({ clip, points }): CompiledClip => {
       const params = actionParamsOf(track.stylization, cluster.action, clip.params);

@@ -1,11 +1,12 @@
-import { useEffect, useRef, useState } from 'react';
+import { useRef, useState } from 'react';
 import { presetInfo } from '../../engine/presets';
 import { findClip } from '../../store/edits';
 import { addObject, ADDABLE_MODELS, setObjectsHidden } from '../../store/object-edits';
 import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';
 import { targetName } from '../timeline/rows';
-import { addModelFile } from './add-model';
+import { useDismiss } from '../useDismiss';
+import { ModelFileInput } from './ModelFileInput';
 
 export function addBundledObject(model: string): void {
   let objectId: string | null = null;
@@ -25,17 +26,7 @@ function AddMenu() {
   const [open, setOpen] = useState<{ right: number; top: number } | null>(null);
   const root = useRef<HTMLDivElement>(null);
   const fileInput = useRef<HTMLInputElement>(null);
-  useEffect(() => {
-    if (!open) return;
-    const onDown = (event: PointerEvent) => !root.current?.contains(event.target as Node) && setOpen(null);
-    const onKey = (event: KeyboardEvent) => event.key === 'Escape' && setOpen(null);
-    window.addEventListener('pointerdown', onDown);
-    window.addEventListener('keydown', onKey);
-    return () => {
-      window.removeEventListener('pointerdown', onDown);
-      window.removeEventListener('keydown', onKey);
-    };
-  }, [open]);
+  useDismiss(open !== null, root, () => setOpen(null));
   return (
     <div className="add-object" ref={root}>
       <button
@@ -60,18 +51,7 @@ function AddMenu() {
           <button type="button" role="menuitem" onClick={() => { setOpen(null); fileInput.current?.click(); }}>Your own model (.glb, .gltf)…</button>
         </div>
       )}
-      <input
-        ref={fileInput}
-        type="file"
-        accept=".glb,.gltf,model/gltf-binary,model/gltf+json"
-        aria-label="Add your own model file"
-        hidden
-        onChange={(event) => {
-          const file = event.currentTarget.files?.[0];
-          event.currentTarget.value = '';
-          if (file) void addModelFile(file);
-        }}
-      />
+      <ModelFileInput ref={fileInput} label="Add your own model file" />
     </div>
   );
 }

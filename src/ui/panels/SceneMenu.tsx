@@ -1,7 +1,8 @@
 // The top bar's Scene menu: copy a link, add a model, and the recent (autosaved) scenes.
 import { useEffect, useRef, useState } from 'react';
 import { copyLink, openRecent, refreshRecent, startNewSceneRecord, useSession } from '../session/session';
-import { addModelFile } from './add-model';
+import { ModelFileInput } from './ModelFileInput';
+import { useDismiss } from '../useDismiss';
 import { newScene } from './scene-commands';
 import { DEMO_SCENES, type DemoName } from '../../io/demo';
 import { useScene } from '../../store/scene-store';
@@ -25,17 +26,9 @@ export function SceneMenu() {
   const modelInput = useRef<HTMLInputElement>(null);
 
   useEffect(() => {
-    if (!open) return;
-    refreshRecent();
-    const onDown = (event: PointerEvent) => !root.current?.contains(event.target as Node) && setOpen(false);
-    const onKey = (event: KeyboardEvent) => event.key === 'Escape' && setOpen(false);
-    window.addEventListener('pointerdown', onDown);
-    window.addEventListener('keydown', onKey);
-    return () => {
-      window.removeEventListener('pointerdown', onDown);
-      window.removeEventListener('keydown', onKey);
-    };
+    if (open) refreshRecent();
   }, [open]);
+  useDismiss(open, root, () => setOpen(false));
 
   const run = (action: () => void) => () => {
     setOpen(false);
@@ -74,18 +67,7 @@ export function SceneMenu() {
           ))}
         </div>
       )}
-      <input
-        ref={modelInput}
-        type="file"
-        accept=".glb,.gltf,model/gltf-binary,model/gltf+json"
-        aria-label="Add model file"
-        hidden
-        onChange={(event) => {
-          const file = event.currentTarget.files?.[0];
-          event.currentTarget.value = '';
-          if (file) void addModelFile(file);
-        }}
-      />
+      <ModelFileInput ref={modelInput} label="Add model file" />
     </div>
   );
 }

@@ -1,4 +1,5 @@
-import { useEffect, useRef, useState } from 'react';
+import { useDismiss } from '../useDismiss';
+import { useRef, useState } from 'react';
 import { PRESETS, presetInfo } from '../../engine/presets';
 import type { Stylization } from '../../engine/schema';
 import { addClip } from '../../store/edits';
@@ -30,18 +31,7 @@ export function RowHeader({ row, collapsed, selected }: Props) {
   const [editing, setEditing] = useState(false);
   const [menuOpen, setMenuOpen] = useState(false);
   const menu = useRef<HTMLDivElement>(null);
-  // The menu closes on a click elsewhere or on Escape, as menus do.
-  useEffect(() => {
-    if (!menuOpen) return;
-    const onPointerDown = (event: PointerEvent) => !menu.current?.contains(event.target as Node) && setMenuOpen(false);
-    const onKeyDown = (event: KeyboardEvent) => event.key === 'Escape' && setMenuOpen(false);
-    window.addEventListener('pointerdown', onPointerDown);
-    window.addEventListener('keydown', onKeyDown);
-    return () => {
-      window.removeEventListener('pointerdown', onPointerDown);
-      window.removeEventListener('keydown', onKeyDown);
-    };
-  }, [menuOpen]);
+  useDismiss(menuOpen, menu, () => setMenuOpen(false));
   const isGroup = row.target.kind === 'group';
   const commitName = (name: string) => {
     setEditing(false);
