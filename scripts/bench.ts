@@ -102,24 +102,40 @@ report('evaluate principles stress', principlesFigure!);
 console.log(`# evaluate principles stress / mixer stress: ${(principlesFigure!.median / principlesMixer!.median).toFixed(2)}× (medians, same run)`);
 
 /**
- * Heap growth over 10,000 calls after a collection. The per-frame loop must allocate nothing; the
- * same loop around a function that does nothing measures what the loop itself costs (the time
- * argument, a double, is boxed for each call), and is subtracted.
+ * Heap growth over 10,000 evaluations after a warm-up and a collection: the per-frame loop must
+ * allocate nothing. The times are boxed once, here, in a tagged array (an array that has held a
+ * non-number keeps its numbers as heap objects), so passing one to `evaluate` allocates nothing and
+ * the figure is the engine's own.
  */
-function heapGrowth(frame: (t: number) => unknown, frames = 10_000): number {
+function heapGrowth(doc: SceneDoc, frames = 10_000): number {
   const gc = (globalThis as { gc?: () => void }).gc;
   if (!gc) throw new Error('run the bench with node --expose-gc (npm run bench does)');
+  const fps = doc.settings.fps;
+  const times: unknown[] = [null];
+  for (let f = 0; f < doc.settings.duration * fps; f++) times.push(f / fps);
+  times.shift();
+  evaluateFrames(doc, times, 3000);
   gc();
   const before = process.memoryUsage().heapUsed;
-  for (let i = 0; i < frames; i++) frame(stressTime(i));
+  evaluateFrames(doc, times, frames);
   return process.memoryUsage().heapUsed - before;
 }
-let sink = 0;
-const loopOnly = heapGrowth((t) => (sink += t > 1e9 ? 1 : 0));
-const growth = heapGrowth((t) => evaluate(stress, t));
-console.log(`evaluate stress heap growth: ${Math.max(0, growth - loopOnly)} bytes over 10000 frames${sink ? '' : ''}`);
-const principlesGrowth = heapGrowth((t) => evaluate(principles, t));
-console.log(`evaluate principles stress heap growth: ${Math.max(0, principlesGrowth - loopOnly)} bytes over 10000 frames`);
+
+/** One loop for the warm-up and the measurement, so the measured loop runs code the warm-up optimised. */
+function evaluateFrames(doc: SceneDoc, times: readonly unknown[], frames: number): void {
+  for (let i = 0; i < frames; i++) evaluate(doc, times[i % times.length] as number);
+}
+const stressGrowth = heapGrowth(stress);
+const principlesGrowth = heapGrowth(principles);
+// The harness's own (process.memoryUsage's result, and the like): the same loop over a scene with
+// nothing in it, measured last so that it cannot disturb the optimised code the others run.
+const emptyResult = parseScene({ ...stressSceneInput(0), name: 'Empty' });
+if (!emptyResult.ok) throw new Error(emptyResult.errors.join('\n'));
+const harness = heapGrowth(emptyResult.doc);
+// One boxed double per frame would be 160,000 bytes over 10,000 frames; one per object, 16 MB.
+const perFrame = (bytes: number) => `${Math.max(0, bytes - harness)} bytes over 10000 frames (${(Math.max(0, bytes - harness) / 10_000).toFixed(2)} per frame; the harness's ${harness} bytes subtracted)`;
+console.log(`evaluate stress heap growth: ${perFrame(stressGrowth)}`);
+console.log(`evaluate principles stress heap growth: ${perFrame(principlesGrowth)}`);
 
 const random = mulberry32(10_000);
 const box: LatticeBox = { min: [-0.5, -0.5, -0.5], max: [0.5, 0.5, 0.5] };

@@ -132,7 +132,7 @@ export function compileScene(doc: SceneDoc): CompiledScene {
     quaternion: new Quaternion(),
     scale: new Vector3(1, 1, 1),
     lattice: new Float32Array(LATTICE_FLOATS),
-    trail: { direction: new Vector3(), length: 0 },
+    trail: { direction: new Vector3(), length: 0.5 }, // a double field; evaluate sets it
   }));
   const latticeTracks = new Int32Array(doc.objects.length);
   for (const track of tracks) if (track.action.phase === 'lattice') for (const o of track.targets) latticeTracks[o]!++;
@@ -141,7 +141,8 @@ export function compileScene(doc: SceneDoc): CompiledScene {
     box: object.box,
     baseQuaternion: object.baseQuaternion,
     baseScale: object.baseScale,
-    motion: { position: new Vector3(), velocity: new Vector3(), tangent: new Vector3(), path: null, progress: 0, clipStart: -Infinity },
+    // Numbers start as fractions so V8 stores the fields as doubles (evaluate resets them each frame).
+    motion: { position: new Vector3(), velocity: new Vector3(), tangent: new Vector3(), path: null, progress: 0.5, clipStart: -Infinity },
     align: new Quaternion(),
     spin: new Quaternion(),
     lattice: new LatticeAccumulator(object.box, latticeTracks[o]!),

@@ -10,6 +10,7 @@
 // (double reflection, Wang et al. 2008), so an object turned to the path never flips or rolls.
 import { CatmullRomCurve3, Matrix4, Quaternion, Vector3 } from 'three';
 import type { MotionPath } from './schema';
+import { normalizeInPlace } from './unboxed';
 
 /** Sample spacing a smooth segment aims for, in scene units. */
 export const SAMPLE_SPACING = 0.02;
@@ -233,11 +234,17 @@ function locate(path: BakedPath, at: Readonly<PathProgress>): number {
 // a module variable boxes it, one allocation per frame.
 const located = new Float64Array(1);
 
-/** Interpolates samples j and j + 1 at the fraction `locate` left in `located[0]` (no double argument to box). */
+/**
+ * Interpolates samples j and j + 1 at the fraction `locate` left in `located[0]`. Writes the
+ * fields directly: three's `set(x, y, z)` takes doubles, which are boxed when V8 does not inline it.
+ */
 function lerpAt(array: Float32Array, j: number, out: Vector3): Vector3 {
   const f = located[0]!;
   const a = 3 * j, b = a + 3;
-  return out.set(array[a]! + (array[b]! - array[a]!) * f, array[a + 1]! + (array[b + 1]! - array[a + 1]!) * f, array[a + 2]! + (array[b + 2]! - array[a + 2]!) * f);
+  out.x = array[a]! + (array[b]! - array[a]!) * f;
+  out.y = array[a + 1]! + (array[b + 1]! - array[a + 1]!) * f;
+  out.z = array[a + 2]! + (array[b + 2]! - array[a + 2]!) * f;
+  return out;
 }
 
 /** Position and tangent at progress u ∈ [0, 1] along the path's length. */
@@ -255,7 +262,7 @@ export function samplePathAt(path: BakedPath, at: Readonly<PathProgress>, positi
   }
   const j = locate(path, at);
   lerpAt(path.points, j, position);
-  if (tangent) lerpAt(path.tangents, j, tangent).normalize();
+  if (tangent) normalizeInPlace(lerpAt(path.tangents, j, tangent));
 }
 
 const frameTangent = new Vector3();
@@ -274,10 +281,7 @@ export function pathFrameAt(path: BakedPath, at: Readonly<PathProgress>, out: Qu
   if (path.count < 2) return out.identity();
   const j = locate(path, at);
   const t = lerpAt(path.tangents, j, frameTangent);
-  const tl = Math.sqrt(t.x * t.x + t.y * t.y + t.z * t.z) || 1;
-  t.x /= tl;
-  t.y /= tl;
-  t.z /= tl;
+  normalizeInPlace(t);
   const n = lerpAt(path.normals, j, frameNormal);
   // Gram-Schmidt, written out: three's helpers take doubles as arguments, which may box.
   const dot = n.x * t.x + n.y * t.y + n.z * t.z;

@@ -21,7 +21,7 @@ describe('the Rotate action', () => {
       const end = [0, 0, 0].map((_, a) => (axes === 3 || a === axes ? pick() : 0));
       const progress = random() * 1.2 - 0.1;
       const spin = new Quaternion();
-      composeRotation(prepareRotate({ startRotation: start as [number, number, number], endRotation: end as [number, number, number] }), progress, spin);
+      composeRotation(prepareRotate({ startRotation: start as [number, number, number], endRotation: end as [number, number, number] }), { progress }, spin);
       const expected = reference(start, end, progress);
       // q and −q are the same rotation.
       expect(Math.abs(spin.dot(expected))).toBeCloseTo(1, 9);

@@ -11,6 +11,7 @@ import { z } from 'zod';
 import { LATTICE_FLOATS, LATTICE_POINTS, restCoordinate, type LatticeBox } from '../../ffd';
 import type { LatticeWriter } from '../../lattice-accumulator';
 import { samplePathAt } from '../../path';
+import { quaternionFromUnitVectors } from '../../unboxed';
 import { AXES } from '../../schema-parts';
 import { axisVector } from '../geometry';
 import { AXIS_OPTIONS } from '../options';
@@ -28,7 +29,8 @@ const shift = new Vector3();
 const anchor = { progress: 0.5 };
 
 export class ArcWriter implements LatticeWriter {
-  amount = 0;
+  /** This frame's amount, [0]: a typed array, whose stores never box a double (a field's may). */
+  readonly amount = new Float64Array(1);
   /** This frame's displacement of each control point, xyz. */
   readonly displacement = new Float64Array(LATTICE_FLOATS);
   private readonly axisIndex: number;
@@ -66,19 +68,25 @@ export class ArcWriter implements LatticeWriter {
     world.copy(frame.align).multiply(frame.baseQuaternion).multiply(frame.spin);
     inverse.copy(world).invert();
     samplePathAt(path, frame.motion, here, hereTangent);
-    const axisScale = scale.getComponent(this.axisIndex);
+    const axisScale = this.axisIndex === 0 ? scale.x : this.axisIndex === 1 ? scale.y : scale.z;
     for (let q = 0; q < 4; q++) {
       // The anchor: this slice's distance from the centre along the Align Axis, in world units.
       const u = frame.motion.progress + (this.along[q]! * axisScale) / path.length;
       anchor.progress = u < 0 ? 0 : u > 1 ? 1 : u;
       samplePathAt(path, anchor, there, thereTangent);
-      there.addScaledVector(thereTangent, (u - anchor.progress) * path.length);
+      const beyond = (u - anchor.progress) * path.length;
+      there.x += thereTangent.x * beyond;
+      there.y += thereTangent.y * beyond;
+      there.z += thereTangent.z * beyond;
       // Object frame: S⁻¹ R⁻¹ (anchor − here + T R S w), T the turn from here's tangent to the anchor's.
-      turn.setFromUnitVectors(hereTangent, thereTangent).premultiply(inverse).multiply(world);
+      quaternionFromUnitVectors(turn, hereTangent, thereTangent).premultiply(inverse).multiply(world);
       shift.copy(there).sub(here).applyQuaternion(inverse).divide(scale).add(this.center);
       for (let p = 0, w = 0; p < LATTICE_POINTS; p++, w += 3) {
         if (this.slice[p] !== q) continue;
-        offset.set(this.across[w]! * scale.x, this.across[w + 1]! * scale.y, this.across[w + 2]! * scale.z).applyQuaternion(turn).divide(scale).add(shift);
+        offset.x = this.across[w]! * scale.x;
+        offset.y = this.across[w + 1]! * scale.y;
+        offset.z = this.across[w + 2]! * scale.z;
+        offset.applyQuaternion(turn).divide(scale).add(shift);
         this.displacement[w] = offset.x - this.rest[w]!;
         this.displacement[w + 1] = offset.y - this.rest[w + 1]!;
         this.displacement[w + 2] = offset.z - this.rest[w + 2]!;
@@ -88,7 +96,7 @@ export class ArcWriter implements LatticeWriter {
   }
 
   addTo(lattice: Float32Array): void {
-    const k = this.amount;
+    const k = this.amount[0]!;
     for (let i = 0; i < LATTICE_FLOATS; i++) lattice[i] = lattice[i]! + k * this.displacement[i]!;
   }
 }
@@ -105,7 +113,7 @@ export const arcAction = defineAction({
   prepare: (p, target) => new ArcWriter(target.box, p.alignAxis),
   apply(writer, sample, frame) {
     if (sample.progress === 0 || !writer.bend(frame)) return;
-    writer.amount = sample.progress;
+    writer.amount[0] = sample.progress;
     frame.lattice.addWriter(writer);
   },
 });

@@ -66,7 +66,8 @@ const pairVectors = new Float64Array(LATTICE_POINTS * 3);
 
 /** A prepared bend of one object's lattice: adds its displacement at `amount` (0 = rest, 1 = full). */
 export class BendWriter implements LatticeWriter {
-  amount = 0.5;
+  /** This frame's amount, [0] (0 = rest, 1 = full): a typed array, whose stores never box a double (a field's may). */
+  readonly amount = new Float64Array(1);
   /** Distinct length coordinates s. */
   private readonly lengths: Float64Array;
   /** Distinct (s, a) pairs: the index of s in `lengths`, a, and the pair's share of the centre's weight. */
@@ -105,7 +106,7 @@ export class BendWriter implements LatticeWriter {
 
   /** Fills the pair scratch with this frame's pinned displacements; false when there is no bend. */
   private turn(): boolean {
-    const k = this.curvature * this.amount;
+    const k = this.curvature * this.amount[0]!;
     if (Math.abs(k) < 1e-12) return false;
     const radius = 1 / k;
     for (let u = 0; u < this.lengths.length; u++) {
@@ -258,7 +259,7 @@ export const bendAction = defineAction({
       }
     }
     if (amount === 0) return;
-    writer.amount = amount;
+    writer.amount[0] = amount;
     frame.lattice.addWriter(writer);
   },
 });

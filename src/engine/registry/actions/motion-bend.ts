@@ -13,7 +13,8 @@ const alongLength = new Float64Array(LATTICE_POINTS);
 const alongDirection = new Float64Array(LATTICE_POINTS);
 
 export class MotionBendWriter implements LatticeWriter {
-  amount = 0.5;
+  /** This frame's amount, [0]: a typed array, whose stores never box a double (a field's may). */
+  readonly amount = new Float64Array(1);
   /** Unit direction to bend towards this frame (across `length`); set by `aim`. */
   readonly direction = new Vector3();
   /** Each control point relative to the centre, xyz. */
@@ -50,15 +51,19 @@ export class MotionBendWriter implements LatticeWriter {
     const L = this.length;
     const x = -motion.x, y = -motion.y, z = -motion.z;
     const along = x * L.x + y * L.y + z * L.z;
-    this.direction.set(x - along * L.x, y - along * L.y, z - along * L.z);
-    const size = this.direction.length();
+    // Field by field: three's set, length and divideScalar pass doubles, which V8 may box.
+    const dx = x - along * L.x, dy = y - along * L.y, dz = z - along * L.z;
+    const size = Math.sqrt(dx * dx + dy * dy + dz * dz);
     if (size < 1e-9) return false;
-    this.direction.divideScalar(size);
+    const D = this.direction;
+    D.x = dx / size;
+    D.y = dy / size;
+    D.z = dz / size;
     return true;
   }
 
   addTo(lattice: Float32Array): void {
-    const k = this.curvature * this.amount;
+    const k = this.curvature * this.amount[0]!;
     if (Math.abs(k) < 1e-12) return;
     const radius = 1 / k;
     for (let u = 0; u < this.lengths.length; u++) {

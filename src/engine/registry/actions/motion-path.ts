@@ -70,7 +70,12 @@ export const motionPathAction = defineAction({
     samplePathAt(path, sample, motion.position, motion.tangent);
     // d position / dt = path length · d progress / dt, along the tangent (the baked path is
     // parametrised by arc length).
-    motion.velocity.copy(motion.tangent).multiplyScalar(path.length * sample.progressRate);
+    // Field by field: three's multiplyScalar takes a double, boxed when V8 does not inline it.
+    const speed = path.length * sample.progressRate;
+    const { velocity, tangent } = motion;
+    velocity.x = tangent.x * speed;
+    velocity.y = tangent.y * speed;
+    velocity.z = tangent.z * speed;
     motion.position.add(prepared.offset);
     const pose = frame.pose;
     pose.position.copy(motion.position);

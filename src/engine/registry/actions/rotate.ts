@@ -21,19 +21,31 @@ interface PreparedRotate {
   singleAxis: -1 | 0 | 1 | 2;
 }
 
-/** Composes the rotation at `progress` onto `spin`. Allocation-free. */
-export function composeRotation(r: PreparedRotate, progress: number, spin: Quaternion): void {
+// The turn's components, handed to three through `fromArray`: its `set` takes doubles as arguments,
+// which are boxed (an allocation per call) whenever V8 does not inline it.
+const turnComponents = new Float64Array(4);
+const eulerAngles: [number, number, number, 'XYZ'] = [0.5, 0.5, 0.5, 'XYZ'];
+
+/** Composes the rotation at `at.progress` onto `spin`. Allocation-free. */
+export function composeRotation(r: PreparedRotate, at: { readonly progress: number }, spin: Quaternion): void {
   const s = r.start, e = r.end;
+  const progress = at.progress;
   if (r.singleAxis !== -1) {
     // One half-angle sine and cosine instead of an Euler conversion's six.
     const a = r.singleAxis;
     const half = (s[a] + (e[a] - s[a]) * progress) * DEG * 0.5;
     const sin = Math.sin(half);
-    spin.multiply(turn.set(a === 0 ? sin : 0, a === 1 ? sin : 0, a === 2 ? sin : 0, Math.cos(half)));
+    turnComponents[0] = a === 0 ? sin : 0;
+    turnComponents[1] = a === 1 ? sin : 0;
+    turnComponents[2] = a === 2 ? sin : 0;
+    turnComponents[3] = Math.cos(half);
+    spin.multiply(turn.fromArray(turnComponents));
     return;
   }
-  euler.set((s[0] + (e[0] - s[0]) * progress) * DEG, (s[1] + (e[1] - s[1]) * progress) * DEG, (s[2] + (e[2] - s[2]) * progress) * DEG, 'XYZ');
-  spin.multiply(turn.setFromEuler(euler));
+  eulerAngles[0] = (s[0] + (e[0] - s[0]) * progress) * DEG;
+  eulerAngles[1] = (s[1] + (e[1] - s[1]) * progress) * DEG;
+  eulerAngles[2] = (s[2] + (e[2] - s[2]) * progress) * DEG;
+  spin.multiply(turn.setFromEuler(euler.fromArray(eulerAngles)));
 }
 
 export function prepareRotate(p: { startRotation: Vec3; endRotation: Vec3 }): PreparedRotate {
@@ -54,6 +66,6 @@ export const rotateAction = defineAction({
   ],
   prepare: prepareRotate,
   apply(prepared, sample, frame) {
-    composeRotation(prepared, sample.progress, frame.spin);
+    composeRotation(prepared, sample, frame.spin);
   },
 });

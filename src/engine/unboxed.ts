@@ -1,0 +1,46 @@
+// three.js operations the per-frame engine needs, written so that no double crosses a call: V8
+// boxes a double passed to or returned from a function it does not inline (an allocation per
+// call), and whether it inlines three's small methods depends on how much else the optimised
+// frame loop inlined. These take and return only objects.
+import type { Quaternion, Vector3 } from 'three';
+
+/** Makes `v` unit length in place (left as is when zero), without three's `length()`. */
+export function normalizeInPlace(v: Vector3): void {
+  const size = Math.sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+  if (size === 0) return;
+  v.x /= size;
+  v.y /= size;
+  v.z /= size;
+}
+
+const components = new Float64Array(4);
+
+/** `out.setFromUnitVectors(from, to)` (the shortest turn from one unit vector to another), with no double argument or return. */
+export function quaternionFromUnitVectors(out: Quaternion, from: Vector3, to: Vector3): Quaternion {
+  const w = from.x * to.x + from.y * to.y + from.z * to.z + 1;
+  let x: number, y: number, z: number, r: number;
+  if (w < 1e-8) {
+    // Opposite vectors: half a turn about any axis perpendicular to `from`.
+    r = 0;
+    if (Math.abs(from.x) > Math.abs(from.z)) {
+      x = -from.y;
+      y = from.x;
+      z = 0;
+    } else {
+      x = 0;
+      y = -from.z;
+      z = from.y;
+    }
+  } else {
+    r = w;
+    x = from.y * to.z - from.z * to.y;
+    y = from.z * to.x - from.x * to.z;
+    z = from.x * to.y - from.y * to.x;
+  }
+  const size = Math.sqrt(x * x + y * y + z * z + r * r);
+  components[0] = x / size;
+  components[1] = y / size;
+  components[2] = z / size;
+  components[3] = r / size;
+  return out.fromArray(components);
+}
