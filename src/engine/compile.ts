@@ -111,15 +111,18 @@ export function compileScene(doc: SceneDoc): CompiledScene {
 
   const tracks: CompiledTrack[] = live.map(({ track, cluster, targets, sites }) => {
     const action = actionModule(cluster.action);
+    // Clips of one track never act in the same frame, so clips with the same parameters share what
+    // the Action prepared for them (a track of 2,000 alike clips prepares once).
+    const preparedByParams = new Map<string, unknown[]>();
     const clips = sites.map(({ clip, points }): CompiledClip => {
       const params = actionParamsOf(track.stylization, cluster.action, clip.params);
-      return {
-        start: clip.start,
-        duration: clip.duration,
-        reverse: clip.direction === 'reverse',
-        curve: packCurve(points),
-        prepared: Array.from(targets, (o) => action.prepare(params, { box: objects[o]!.box, rotation: objects[o]!.baseQuaternion, path })),
-      };
+      const key = JSON.stringify(params);
+      let prepared = preparedByParams.get(key);
+      if (!prepared) {
+        prepared = Array.from(targets, (o) => action.prepare(params, { box: objects[o]!.box, rotation: objects[o]!.baseQuaternion, path }));
+        preparedByParams.set(key, prepared);
+      }
+      return { start: clip.start, duration: clip.duration, reverse: clip.direction === 'reverse', curve: packCurve(points), prepared };
     });
     return { action, targets, clips, cursor: { index: 0 } };
   });

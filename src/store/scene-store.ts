@@ -4,7 +4,7 @@
 import { create } from 'zustand';
 import type { SceneDoc } from '../engine/schema';
 import { loadDemoScene } from '../io/demo';
-import { parseScene } from '../io/restore';
+import { parseScene, type ParseResult } from '../io/restore';
 
 const HISTORY_LIMIT = 200;
 
@@ -50,6 +50,8 @@ export interface SceneState {
   redo(): string | null;
   /** Reads an untrusted document; on any error the current scene stays as it was. */
   load(input: unknown, source: string): boolean;
+  /** `load` for a document already read (by parseSceneOffThread, say). */
+  loadResult(result: ParseResult, source: string): boolean;
   dismissReport(): void;
 }
 
@@ -103,7 +105,9 @@ export const useScene = create<SceneState>()((set, get) => ({
     return next.label;
   },
   load(input, source) {
-    const result = parseScene(input);
+    return get().loadResult(parseScene(input), source);
+  },
+  loadResult(result, source) {
     if (!result.ok) {
       set({ loadReport: { source, errors: result.errors, warnings: [] } });
       return false;

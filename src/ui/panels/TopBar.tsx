@@ -1,6 +1,7 @@
 import { useRef, useState } from 'react';
 import { renameScene } from '../../store/scene-edits';
 import { downloadScene } from '../../io/files';
+import { parseSceneOffThread } from '../../io/parse-off-thread';
 import { MAX_DOCUMENT_BYTES } from '../../io/restore';
 import { useScene } from '../../store/scene-store';
 import { copyLink, startNewSceneRecord } from '../session/session';
@@ -25,8 +26,9 @@ export async function openSceneFile(file: File): Promise<void> {
   } catch (error) {
     return refuse(`(file): could not be read (${String(error)})`);
   }
+  const result = await parseSceneOffThread(text);
   // An opened file starts a scene of its own in the autosave; the one it replaces stays in Recent.
-  if (useScene.getState().load(text, file.name)) startNewSceneRecord();
+  if (useScene.getState().loadResult(result, file.name)) startNewSceneRecord();
 }
 
 export function saveScene(): void {

@@ -4,6 +4,7 @@ import { usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
 import { formatTime } from './TimeReadout';
 import { HEADER_WIDTH, timeAtClientX } from './geometry';
+import type { TimeWindow } from './time-window';
 
 interface Props {
   zoom: number;
@@ -11,6 +12,8 @@ interface Props {
   fps: number;
   /** How many seconds the timeline shows (past the end, to the last clip and a little more). */
   shownSeconds: number;
+  /** The time the timeline draws: ticks outside it are left out. */
+  timeWindow: TimeWindow;
 }
 
 /** Seconds between labelled ticks, so labels stay about 60 px apart or more. */
@@ -22,7 +25,7 @@ function tickStep(zoom: number): number {
  * The ruler: click or drag to scrub (to whole frames); as a slider it takes the arrow keys
  * (a frame), Page Up/Down (a second), Home and End.
  */
-export function TimeRuler({ zoom, duration, fps, shownSeconds }: Props) {
+export function TimeRuler({ zoom, duration, fps, shownSeconds, timeWindow }: Props) {
   const ruler = useRef<HTMLDivElement>(null);
   const scrubbing = useRef(false);
 
@@ -57,7 +60,8 @@ export function TimeRuler({ zoom, duration, fps, shownSeconds }: Props) {
 
   const step = tickStep(zoom);
   const ticks = [];
-  for (let t = 0; t <= shownSeconds + 1e-9; t += step) ticks.push(Number(t.toFixed(3)));
+  const last = Math.min(shownSeconds, timeWindow.end);
+  for (let i = Math.floor(timeWindow.start / step); i * step <= last + 1e-9; i++) ticks.push(Number((i * step).toFixed(3)));
   return (
     <div
       ref={ruler}

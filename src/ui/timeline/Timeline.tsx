@@ -11,6 +11,7 @@ import { RowHeader } from './RowHeader';
 import { timelineRows } from './rows';
 import { TimelineToolbar } from './TimelineToolbar';
 import { TimeRuler } from './TimeRuler';
+import { inWindow, useTimeWindow } from './time-window';
 import { TrackLane } from './TrackLane';
 import { useTimelineShortcuts } from './useTimelineShortcuts';
 import { zoomTimeline } from './zoom';
@@ -71,6 +72,8 @@ export function Timeline() {
     body.current.scrollLeft = scrollLeft;
     useUi.setState({ zoomAnchor: null });
   }, [zoom, zoomAnchor]);
+  // After the zoom anchor's scroll, so the window is where the view now is.
+  const timeWindow = useTimeWindow(body, zoom);
 
   const onPointerDown = (event: PointerEvent<HTMLDivElement>) => {
     const target = event.target as HTMLElement;
@@ -103,7 +106,7 @@ export function Timeline() {
         onPointerUp={() => setMarquee(null)}
       >
         <div className="tl-content" style={{ width }}>
-          <TimeRuler zoom={zoom} duration={duration} fps={fps} shownSeconds={shownSeconds} />
+          <TimeRuler zoom={zoom} duration={duration} fps={fps} shownSeconds={shownSeconds} timeWindow={timeWindow} />
           {/* After the scene's end: outside the animation, drawn as such. */}
           <div className="after-end" style={{ left: HEADER_WIDTH + duration * zoom }} aria-hidden="true" />
           {rows.map((row) => {
@@ -115,14 +118,14 @@ export function Timeline() {
                   <div className="tl-lane summary" data-lane>
                     {isCollapsed &&
                       row.tracks.flatMap((track) =>
-                        track.clips.map((clip) => (
+                        track.clips.filter((clip) => inWindow(timeWindow, clip.start, clip.start + clip.duration)).map((clip) => (
                           <div key={clip.id} className={`clip-summary clip-${track.stylization}`} style={{ left: clip.start * zoom, width: clip.duration * zoom, background: effectModule(track.stylization).color }} />
                         )),
                       )}
                   </div>
                 </div>
                 {!isCollapsed &&
-                  row.tracks.map((track) => <TrackLane key={track.id} row={row} track={track} zoom={zoom} selectedClipIds={selectedClipIds} />)}
+                  row.tracks.map((track) => <TrackLane key={track.id} row={row} track={track} zoom={zoom} selectedClipIds={selectedClipIds} windowStart={timeWindow.start} windowEnd={timeWindow.end} />)}
               </div>
             );
           })}

@@ -11,10 +11,13 @@ interface Props {
   track: Track;
   zoom: number;
   selectedClipIds: readonly string[];
+  /** The time the timeline draws (time-window.ts): clips outside it are left out. */
+  windowStart: number;
+  windowEnd: number;
 }
 
 /** One track: its header (stylization, mute, remove) and its lane of clips. */
-export const TrackLane = memo(function TrackLane({ row, track, zoom, selectedClipIds }: Props) {
+export const TrackLane = memo(function TrackLane({ row, track, zoom, selectedClipIds, windowStart, windowEnd }: Props) {
   const label = presetInfo(track.stylization).label;
   return (
     <div className={`tl-row track-row${track.muted ? ' muted' : ''}`} data-drop-row={row.id} data-target-kind={row.target.kind} data-track-id={track.id}>
@@ -35,7 +38,7 @@ export const TrackLane = memo(function TrackLane({ row, track, zoom, selectedCli
         </button>
       </div>
       <div className="tl-lane" data-lane>
-        {track.clips.map((clip) => (
+        {track.clips.filter((clip) => clip.start + clip.duration >= windowStart && clip.start <= windowEnd).map((clip) => (
           <ClipView key={clip.id} track={track} clip={clip} zoom={zoom} selected={selectedClipIds.includes(clip.id)} />
         ))}
       </div>
