@@ -184,6 +184,10 @@ function clipsScene(tracks: number, perTrack: number, id: (t: number, c: number)
 }
 const duplicates = JSON.stringify(clipsScene(8, 2000, () => 'c'));
 const atLimit = JSON.stringify(clipsScene(8, 2000, (t, c) => `c${t}-${c}`));
+// 100,000 clips with one id (the issue's 3.7 MB file) are over the clip limit: refused before any repair.
+const duplicates100k = JSON.stringify(clipsScene(50, 2000, () => 'c'));
+if (parseScene(duplicates100k).ok) throw new Error('100k clips should be refused');
+report('restore 100k duplicate ids (refused: over the clip limit)', measure([() => parseScene(duplicates100k)], 1, 5, 1)[0]!);
 report('restore 16k duplicate ids', measure([() => parseScene(duplicates)], 1, 5, 1)[0]!);
 report('restore at the clip limit', measure([() => parseScene(atLimit)], 1, 5, 1)[0]!);
 const limitResult = parseScene(atLimit);

@@ -29,8 +29,12 @@ import {
 import { formatIssue, formatPath, describeValue, type JsonPath } from './issue-messages';
 import { migrate, type RawDoc } from './migrations';
 import { repairDuplicateIds } from './repair-ids';
+import { describeJsonError } from './json-error';
+import { jsonByteLength, utf8Length } from './object-size';
 
 export const MAX_DOCUMENT_BYTES = 8 * 1024 * 1024;
+/** How deep a document that arrives as an object may nest (a scene needs about 8 levels). */
+const MAX_OBJECT_DEPTH = 64;
 
 export type ParseResult =
   /** `repairs`: how many repairs there were; `warnings` lists the first 1,000 and counts the rest in its last line. */
@@ -99,7 +103,7 @@ function parseUnsafe(input: unknown): ParseResult {
     try {
       raw = JSON.parse(input);
     } catch (error) {
-      return fail([`(document): is not valid JSON (${(error as Error).message})`]);
+      return fail([`(document): is not valid JSON: ${describeJsonError(input, (error as Error).message)}`]);
     }
   }
   if (typeof raw !== 'object' || raw === null || Array.isArray(raw)) {
@@ -125,6 +129,13 @@ function parseUnsafe(input: unknown): ParseResult {
   const clipCount = lists.tracks.reduce((n: number, track) => n + (isRecord(track) && Array.isArray(track.clips) ? track.clips.length : 0), 0);
   if (clipCount > LIMITS.clips) limitErrors.push(`tracks: ${clipCount} clips in all, more than the ${LIMITS.clips} a scene may have`);
   if (limitErrors.length) return fail(limitErrors);
+  if (raw === input) {
+    // Already parsed (after the cheap refusals): the same byte limit as text, and a depth limit
+    // (a cycle is infinitely deep).
+    const size = jsonByteLength(raw, MAX_DOCUMENT_BYTES, MAX_OBJECT_DEPTH);
+    if ('tooDeep' in size) return fail([`${size.path}: nested more than ${MAX_OBJECT_DEPTH} levels deep (or refers to itself)`]);
+    if (size.bytes > MAX_DOCUMENT_BYTES) return fail([`(document): is more than the ${MAX_DOCUMENT_BYTES / 1048576} MB a scene may be`]);
+  }
 
   const report = new Report();
   const top = migrated.doc;
@@ -162,22 +173,6 @@ function parseUnsafe(input: unknown): ParseResult {
   return { ok: true, doc, warnings: report.finish(), repairs: report.count };
 }
 
-/** UTF-8 byte length of `text` (beyond `cap` characters it is over the limit anyway: its length will do). */
-function utf8Length(text: string, cap: number): number {
-  if (text.length > cap) return text.length;
-  if (text.length * 3 <= cap) return text.length; // even all three-byte characters would fit
-  let bytes = 0;
-  for (let i = 0; i < text.length; i++) {
-    const code = text.charCodeAt(i);
-    if (code < 0x80) bytes += 1;
-    else if (code < 0x800) bytes += 2;
-    else if (code >= 0xd800 && code < 0xdc00) {
-      bytes += 4; // a surrogate pair: one four-byte character
-      i++;
-    } else bytes += 3;
-  }
-  return bytes;
-}
 
 /**
  * Control characters and bidirectional overrides can disguise a name (U+202E turns "gnp.exe" into

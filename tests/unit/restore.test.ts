@@ -523,3 +523,47 @@ describe('hostile and huge documents', () => {
     expect(errorsOf('{"format": "sway-scene", "version": 1e999, "objects": []}')).toEqual(['version: expected a whole number from 1 to 1, got Infinity']);
   });
 });
+
+describe('hostile documents: nesting, already-parsed objects and JSON errors', () => {
+  const clipWithParams = (params: unknown) => rawScene({ objects: [object('a')], tracks: [track('t', 'bend', 'a', [linearClip('c', 0, 1, params as Raw)])] });
+  const deepValue = (depth: number) => {
+    let value: unknown = 1;
+    for (let i = 0; i < depth; i++) value = { deeper: value };
+    return value;
+  };
+
+  it('a 10,000-deep value inside clip parameters, as text, is dropped as an unknown key and costs nothing', () => {
+    // Written as text by hand: JSON.stringify itself overflows the stack at this depth.
+    const text = JSON.stringify(clipWithParams({ bendFactor: 0.5, junk: 'DEEP' })).replace('"DEEP"', `${'{"deeper":'.repeat(10_000)}1${'}'.repeat(10_000)}`);
+    const { doc } = accepted(text);
+    expect(doc.tracks[0]!.clips[0]!.params).toEqual(expect.objectContaining({ bendFactor: 0.5 }));
+    expect(doc.tracks[0]!.clips[0]!.params).not.toHaveProperty('junk');
+  });
+
+  it('an already-parsed object nested 10,000 deep is refused by the path where it goes too deep', () => {
+    const errors = errorsOf(clipWithParams({ bendFactor: 0.5, junk: deepValue(10_000) }));
+    expect(errors).toHaveLength(1);
+    expect(errors[0]).toMatch(/^tracks\[0\]\.clips\[0\]\.params\.junk(\.deeper)+: nested more than 64 levels deep/);
+  });
+
+  it('an already-parsed object that refers to itself is refused, not walked forever', () => {
+    const doc = clipWithParams({ bendFactor: 0.5 }) as Raw;
+    (doc as Record<string, unknown>).loop = doc;
+    expect(errorsOf(doc)[0]).toMatch(/^loop(\.loop)*: nested more than 64 levels deep \(or refers to itself\)$/);
+  });
+
+  it('an already-parsed object is held to the same byte limit as text, counted in UTF-8', () => {
+    const euros = '€'.repeat(3 * 1024 * 1024); // 3 M characters, 9 MB of UTF-8
+    expect(errorsOf(rawScene({ objects: [], name: euros }))).toEqual(['(document): is more than the 8 MB a scene may be']);
+  });
+
+  it('says where a NaN is in the text, and that JSON has none', () => {
+    const text = '{\n  "format": "sway-scene",\n  "version": 1,\n  "objects": [{ "id": "a", "position": [0, NaN, 0] }]\n}';
+    expect(errorsOf(text)).toEqual(['(document): is not valid JSON: unexpected "NaN" at line 4, column 44 (JSON has no NaN or Infinity: write a number)']);
+  });
+
+  it('gives a line and column for other broken JSON too', () => {
+    expect(errorsOf('{"format": "sway-scene",\n "objects": [1, 2,]}')).toEqual(['(document): is not valid JSON: a value was expected at line 2, column 19']);
+    expect(errorsOf('{"format": "sway-scene"} trailing')).toEqual(['(document): is not valid JSON: unexpected "trailing" at line 1, column 26']);
+  });
+});
