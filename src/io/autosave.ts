@@ -2,7 +2,7 @@
 // restores it and older ones stay reachable from "Recent scenes". The text goes back through
 // parseScene when restored, like any file.
 import type { SceneDoc } from '../engine/schema';
-import { idbDelete, idbGet, idbGetAll, idbPut, SCENES } from './idb';
+import { idbDeleteTogether, idbGet, idbGetAll, idbPutTogether, SCENE_LIST, SCENES } from './idb';
 
 export interface SceneRecord {
   id: string;
@@ -21,15 +21,19 @@ export const MAX_RECENT = 20;
 export const newSceneId = () => `s-${Date.now().toString(36)}-${Math.random().toString(36).slice(2, 8)}`;
 
 export async function saveScene(id: string, doc: SceneDoc): Promise<void> {
-  await idbPut(SCENES, { id, name: doc.name, savedAt: Date.now(), text: JSON.stringify(doc) } satisfies SceneRecord);
+  const listed: RecentScene = { id, name: doc.name, savedAt: Date.now() };
+  await idbPutTogether([
+    [SCENES, { ...listed, text: JSON.stringify(doc) } satisfies SceneRecord],
+    [SCENE_LIST, listed],
+  ]);
 }
 
 export const loadSceneRecord = (id: string) => idbGet<SceneRecord>(SCENES, id);
 
 /** Autosaved scenes, newest first (their text left out); prunes past MAX_RECENT. */
 export async function recentScenes(): Promise<RecentScene[]> {
-  const all = (await idbGetAll<SceneRecord>(SCENES)).sort((a, b) => b.savedAt - a.savedAt);
-  await Promise.all(all.slice(MAX_RECENT).map((record) => idbDelete(SCENES, record.id)));
+  const all = (await idbGetAll<RecentScene>(SCENE_LIST)).sort((a, b) => b.savedAt - a.savedAt);
+  await Promise.all(all.slice(MAX_RECENT).map((record) => idbDeleteTogether([SCENES, SCENE_LIST], record.id)));
   return all.slice(0, MAX_RECENT).map(({ id, name, savedAt }) => ({ id, name, savedAt }));
 }
 

@@ -143,3 +143,25 @@ test('Save writes “<scene name>.sway.json”, which Open… reads back', async
   await openFile(page, file.suggestedFilename(), text.replace('Bouncing ball (paper Figure 2 e–h)', 'Saved and opened'));
   await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue(/Saved and opened/);
 });
+
+test('a scene autosaved by the version-1 database is still listed and reopened after the upgrade', async ({ page }) => {
+  // Before the app's scripts run, the first time only: the database as the previous release left
+  // it (one store of whole scene records, no list), holding one scene.
+  const saved = JSON.parse(ballOnly()) as { name: string };
+  saved.name = 'Kept from before';
+  await page.addInitScript((text) => {
+    if (sessionStorage.getItem('seeded')) return;
+    sessionStorage.setItem('seeded', '1');
+    const request = indexedDB.open('sway', 1);
+    request.onupgradeneeded = () => {
+      request.result.createObjectStore('scenes', { keyPath: 'id' }).put({ id: 's-old', name: 'Kept from before', savedAt: 1, text });
+      request.result.createObjectStore('models', { keyPath: 'hash' });
+    };
+    request.onsuccess = () => request.result.close();
+  }, JSON.stringify(saved));
+  await openApp(page);
+  // The app reopens the newest autosaved scene, which is that one, and lists it.
+  await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue('Kept from before');
+  await page.getByRole('button', { name: 'Scene ▾' }).click();
+  await expect(page.getByRole('menuitem', { name: /^Kept from before.*open now/ })).toBeVisible();
+});
