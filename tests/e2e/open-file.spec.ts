@@ -1,5 +1,5 @@
 import { expect, test } from '@playwright/test';
-import { findColour, openApp, openFile, setTime } from './canvas';
+import { findColour, nextFrames, openApp, openFile, setTime } from './canvas';
 import demo from '../../src/io/demo-scene.json' with { type: 'json' };
 
 test('a file with a broken clip loads the rest, names what was dropped, and undo brings the old scene back', async ({ page }) => {
@@ -89,4 +89,25 @@ test('a file with 2,000 repairs lists the first 20, counts the rest, and Dismiss
   await expect(dismiss).toBeInViewport();
   await dismiss.click();
   await expect(report).toHaveCount(0);
+});
+
+test('a scene at the clip limit opens, and Play answers within a second', async ({ page }) => {
+  await openApp(page);
+  const tracks = Array.from({ length: 8 }, (_, t) => ({
+    id: `t${t}`, target: { kind: 'object', id: 'duck' }, stylization: 'bend',
+    clips: Array.from({ length: 2000 }, (_, c) => ({ id: `c${t}-${c}`, start: c * 0.5, duration: 0.4, params: { bendFactor: 0.3 } })),
+  }));
+  const scene = { format: 'sway-scene', version: 1, name: 'At the limit', settings: { fps: 30, duration: 1000 }, objects: [{ id: 'duck', name: 'Duck', model: 'duck' }], tracks };
+  await openFile(page, 'limit.json', JSON.stringify(scene));
+  await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue('At the limit', { timeout: 30_000 });
+  // The timeline draws the clips near the view, not all 16,000.
+  const drawn = await page.locator('[data-clip-id]').count();
+  expect(drawn).toBeGreaterThan(10);
+  expect(drawn).toBeLessThan(2000);
+  await nextFrames(page, 3);
+  const readout = page.getByRole('status', { name: 'Current time' });
+  const before = await readout.textContent();
+  await page.getByRole('button', { name: 'Play' }).click();
+  await expect(readout).not.toHaveText(before ?? '', { timeout: 1000 });
+  await page.getByRole('button', { name: 'Pause' }).click();
 });
