@@ -1,6 +1,6 @@
 // Turns a SceneDoc into flat, pre-resolved data for per-frame evaluation: clusters resolved,
-// each clip's Animation curve built by its Effect (phase 0), every clip prepared by its Action
-// once per target object, tracks ordered by phase, and one reusable frame per object.
+// each clip's Animation curve built by its Effect (phase 0), each clip prepared by its Action (once
+// per target object, when it first acts), tracks ordered by phase, and one reusable frame per object.
 // Compiled once per document object (documents are immutable; an edit makes a new one).
 import { Euler, Quaternion, Vector3 } from 'three';
 import { trackCluster, type ResolvedCluster } from './cluster';
@@ -20,8 +20,13 @@ export type { Pose } from './pose';
 
 export interface CompiledClip extends ClipTiming {
   curve: PackedCurve;
-  /** What the Action prepared for this clip, one per target (in the track's targets order). */
-  prepared: unknown[];
+  /**
+   * What the Action prepared for this clip, one per target (in the track's targets order); null
+   * until the clip first acts, when `prepare` makes it. Preparing every clip up front would hold
+   * the page for seconds when a scene at the clip limit opens.
+   */
+  prepared: unknown[] | null;
+  prepare: () => unknown[];
 }
 
 export interface CompiledTrack {
@@ -111,19 +116,17 @@ export function compileScene(doc: SceneDoc): CompiledScene {
 
   const tracks: CompiledTrack[] = live.map(({ track, cluster, targets, sites }) => {
     const action = actionModule(cluster.action);
-    // Clips of one track never act in the same frame, so clips with the same parameters share what
-    // the Action prepared for them (a track of 2,000 alike clips prepares once).
-    const preparedByParams = new Map<string, unknown[]>();
-    const clips = sites.map(({ clip, points }): CompiledClip => {
-      const params = actionParamsOf(track.stylization, cluster.action, clip.params);
-      const key = JSON.stringify(params);
-      let prepared = preparedByParams.get(key);
-      if (!prepared) {
-        prepared = Array.from(targets, (o) => action.prepare(params, { box: objects[o]!.box, rotation: objects[o]!.baseQuaternion, path }));
-        preparedByParams.set(key, prepared);
-      }
-      return { start: clip.start, duration: clip.duration, reverse: clip.direction === 'reverse', curve: packCurve(points), prepared };
-    });
+    const clips = sites.map(({ clip, points }): CompiledClip => ({
+      start: clip.start,
+      duration: clip.duration,
+      reverse: clip.direction === 'reverse',
+      curve: packCurve(points),
+      prepared: null,
+      prepare: () => {
+        const params = actionParamsOf(track.stylization, cluster.action, clip.params);
+        return Array.from(targets, (o) => action.prepare(params, { box: objects[o]!.box, rotation: objects[o]!.baseQuaternion, path }));
+      },
+    }));
     return { action, targets, clips, cursor: { index: 0 } };
   });
   // A stable sort: within a phase, document order (Rotate clips compose in track order).

@@ -9,7 +9,13 @@ const STRIDE = 4;
 export function packCurve(points: readonly CurvePoint[]): PackedCurve {
   const sorted = [...points].sort((a, b) => a.time - b.time);
   const packed = new Float64Array(sorted.length * STRIDE);
-  sorted.forEach((p, i) => packed.set([p.time, p.value, p.inTangent, p.outTangent], i * STRIDE));
+  for (let i = 0, w = 0; i < sorted.length; i++, w += STRIDE) {
+    const point = sorted[i]!;
+    packed[w] = point.time;
+    packed[w + 1] = point.value;
+    packed[w + 2] = point.inTangent;
+    packed[w + 3] = point.outTangent;
+  }
   return packed;
 }
 

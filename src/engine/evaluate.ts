@@ -64,8 +64,9 @@ export function evaluate(doc: SceneDoc, t: number): readonly Pose[] {
     sample.curve = clip.curve;
     sampleCurve(clip.curve, sample, track.action.usesProgressRate === true && sample.localRate !== 0);
     sample.progressRate *= sample.localRate;
+    const prepared = clip.prepared ?? (clip.prepared = clip.prepare());
     for (let n = 0; n < track.targets.length; n++) {
-      track.action.apply(clip.prepared[n], sample, frames[track.targets[n]!]!);
+      track.action.apply(prepared[n], sample, frames[track.targets[n]!]!);
     }
   }
   for (let o = 0; o < frames.length; o++) {

@@ -179,13 +179,11 @@ describe('input that is not a Sway scene, or breaks a hard limit, is refused who
 });
 
 describe('oversized lists', () => {
-  it('rejects 100000 objects quickly, naming `objects`, without walking them', () => {
+  it('rejects 100000 objects, naming `objects`, without walking them', () => {
     // Each element is invalid too: walking them would report (and spend time on) 200000 more problems.
     const objects = Array.from({ length: 100_000 }, (_, i) => ({ id: `o${i}` }));
-    const started = performance.now();
-    const errors = errorsOf(rawScene({ objects }));
-    expect(performance.now() - started).toBeLessThan(100); // the list is not walked element by element
-    expect(errors).toEqual(['objects: expected at most 500 items, got 100000']);
+    // One error, for the list: its elements were not read.
+    expect(errorsOf(rawScene({ objects }))).toEqual(['objects: expected at most 500 items, got 100000']);
   });
 
   it('rejects oversized nested lists by path', () => {

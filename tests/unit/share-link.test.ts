@@ -101,9 +101,8 @@ describe('share links', () => {
   });
 
   it('refuses an oversize link before decoding it', () => {
-    const start = performance.now();
-    expect(errorOf('#scene=' + 'A'.repeat(3 * 1024 * 1024))).toMatch(/more than the 2048.0 KB a link may be/);
-    expect(performance.now() - start).toBeLessThan(200);
+    // Not base64 at all: decoded first, it would be refused for that. (Its speed: the bench's "refuse bomb link".)
+    expect(errorOf('#scene=' + '!'.repeat(3 * 1024 * 1024))).toMatch(/more than the 2048.0 KB a link may be/);
   });
 
   it('a decoded link is plain text for the restore path', () => {
