@@ -1,11 +1,11 @@
 // The tab's working session: which scene it starts on (a link in the address bar beats the
 // autosave, which beats the demo), autosaving the document, the recent scenes, copying a link and
-// the one-tab-per-scene lock. Everything that reads a document goes through parseScene.
+// the one-tab-per-scene lock. Everything that reads a document goes through parseScene (in a worker).
 import { create } from 'zustand';
 import type { SceneDoc } from '../../engine/schema';
 import { debounced, loadSceneRecord, newSceneId, recentScenes, saveScene, type RecentScene } from '../../io/autosave';
 import { missingModels } from '../../io/model-store';
-import { parseScene } from '../../io/restore';
+import { parseSceneOffThread } from '../../io/parse-off-thread';
 import { decodeSceneHash, formatChars, isSceneHash, makeShareLink } from '../../io/share-link';
 import { downloadScene } from '../../io/files';
 import { useScene } from '../../store/scene-store';
@@ -101,7 +101,7 @@ export async function openLink(hash: string, atBoot = false): Promise<boolean> {
     useScene.setState({ loadReport: { source: 'the link', errors: [decoded.error], warnings: [] } });
     return false;
   }
-  if (!useScene.getState().load(decoded.text, 'the link')) return false;
+  if (!useScene.getState().loadResult(await parseSceneOffThread(decoded.text), 'the link')) return false;
   if (atBoot) useScene.setState({ past: [] });
   await reportMissingModels('the link');
   startNewSceneRecord();
@@ -124,7 +124,7 @@ export async function reportMissingModels(source: string): Promise<void> {
 export async function openRecent(id: string): Promise<void> {
   const record = await loadSceneRecord(id).catch(() => undefined);
   const source = record ? `“${record.name}” (autosaved)` : 'the autosaved scene';
-  const result = record ? parseScene(record.text) : { ok: false as const, errors: ['(autosave): this scene is no longer stored'] };
+  const result = record ? await parseSceneOffThread(record.text) : { ok: false as const, errors: ['(autosave): this scene is no longer stored'] };
   if (!result.ok) {
     useScene.setState({ loadReport: { source, errors: result.errors, warnings: [] } });
     return;
@@ -179,7 +179,7 @@ export async function bootSession(): Promise<void> {
   } else {
     const [latest] = await recentScenes().catch(() => []);
     const record = latest ? await loadSceneRecord(latest.id).catch(() => undefined) : undefined;
-    const result = record ? parseScene(record.text) : null;
+    const result = record ? await parseSceneOffThread(record.text) : null;
     if (record && result?.ok) {
       source = 'autosave';
       replaceDocument(result.doc);
