@@ -42,7 +42,7 @@ export interface CompiledScene {
   /** Each clip's Animation curve after phase 0 (Effects' rules and rewrites), by clip id. */
   curves: Map<string, readonly CurvePoint[]>;
   objects: CompiledObject[];
-  /** In evaluation order: by phase (position, orientation, lattice), then document order. */
+  /** In evaluation order: by phase (position, orientation, lattice, shader), then document order. */
   tracks: CompiledTrack[];
   frames: ObjectFrame[];
   poses: Pose[];
@@ -132,7 +132,7 @@ export function compileScene(doc: SceneDoc): CompiledScene {
     quaternion: new Quaternion(),
     scale: new Vector3(1, 1, 1),
     lattice: new Float32Array(LATTICE_FLOATS),
-    trail: { direction: new Vector3(), length: 0 },
+    trail: { direction: new Vector3(), length: 0, appearance: null },
   }));
   const latticeTracks = new Int32Array(doc.objects.length);
   for (const track of tracks) if (track.action.phase === 'lattice') for (const o of track.targets) latticeTracks[o]!++;
@@ -141,7 +141,7 @@ export function compileScene(doc: SceneDoc): CompiledScene {
     box: object.box,
     baseQuaternion: object.baseQuaternion,
     baseScale: object.baseScale,
-    motion: { position: new Vector3(), velocity: new Vector3(), tangent: new Vector3(), path: null, progress: 0, clipStart: -Infinity },
+    motion: { position: new Vector3(), velocity: new Vector3(), tangent: new Vector3(), path: null, progress: 0, clipStart: -Infinity, curve: null, local: 0 },
     align: new Quaternion(),
     spin: new Quaternion(),
     lattice: new LatticeAccumulator(object.box, latticeTracks[o]!),

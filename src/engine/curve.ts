@@ -105,3 +105,34 @@ export const DEFAULT_CURVE: readonly CurvePoint[] = [
   { time: 0, value: 0, inTangent: 0, outTangent: 0 },
   { time: 1, value: 1, inTangent: 0, outTangent: 0 },
 ];
+
+/**
+ * paper §5.2 staging, Figure 6: the curve's smoothed copy ("setting all point tangents to 0") at
+ * `out.local`: its value into `out.progress` and its slope d value / d t into `out.progressRate`.
+ * The copy is never built: a Hermite segment whose tangents are 0 is p0 + (p1 − p0)(3s² − 2s³),
+ * so its slope is 6s(1 − s)(p1 − p0) / Δt. Ends held and 0 slope outside the range, as the copy's
+ * end tangents are 0 too. Allocation-free.
+ */
+export function sampleSmoothedCurve(curve: PackedCurve, out: CurveSample): void {
+  const t = out.local;
+  const count = curve.length / STRIDE;
+  const lastIndex = (count - 1) * STRIDE;
+  out.progressRate = 0;
+  if (t <= curve[0]! || t >= curve[lastIndex]!) {
+    out.progress = t <= curve[0]! ? curve[1]! : curve[lastIndex + 1]!;
+    return;
+  }
+  let k = 0;
+  while (k < count - 2 && t >= curve[(k + 1) * STRIDE]!) k++;
+  const a = k * STRIDE;
+  const b = a + STRIDE;
+  const dt = curve[b]! - curve[a]!;
+  const rise = curve[b + 1]! - curve[a + 1]!;
+  if (dt <= 0) {
+    out.progress = curve[b + 1]!;
+    return;
+  }
+  const s = (t - curve[a]!) / dt;
+  out.progress = curve[a + 1]! + rise * s * s * (3 - 2 * s);
+  out.progressRate = (6 * s * (1 - s) * rise) / dt;
+}

@@ -47,12 +47,15 @@ export function evaluate(doc: SceneDoc, t: number): readonly Pose[] {
     frame.pose.scale.copy(object.baseScale);
     frame.pose.trail.direction.set(0, 0, 0);
     frame.pose.trail.length = 0;
+    frame.pose.trail.appearance = null;
     motion.position.copy(object.basePosition);
     motion.velocity.set(0, 0, 0);
     motion.tangent.set(0, 0, 0);
     motion.path = null;
     motion.progress = 0;
     motion.clipStart = -Infinity;
+    motion.curve = null;
+    motion.local = 0;
     frame.align.identity();
     frame.spin.identity();
   }

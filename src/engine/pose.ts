@@ -1,5 +1,18 @@
 import type { Quaternion, Vector3 } from 'three';
 
+/** paper §4.2.3 Trail Texture: the bundled textures a motion trail can carry (files in public/textures/). */
+export const TRAIL_TEXTURES = ['none', 'streaks', 'dots', 'smoke'] as const;
+export type TrailTexture = (typeof TRAIL_TEXTURES)[number];
+
+/** How a staging clip draws its trail; prepared once per clip, so a pose points at it rather than copying. */
+export interface TrailAppearance {
+  /** Trail Color, '#rrggbb'. */
+  color: string;
+  /** 1 − Trail Transparency. */
+  opacity: number;
+  texture: TrailTexture;
+}
+
 /** One object's pose at a time: what evaluate returns and the viewport draws. */
 export interface Pose {
   objectId: string;
@@ -8,6 +21,9 @@ export interface Pose {
   scale: Vector3;
   /** 64 control-point offsets from the rest lattice, xyz each (model space). */
   lattice: Float32Array;
-  /** Motion trail state for staging: direction opposite to the motion, and length (0 = none). */
-  trail: { direction: Vector3; length: number };
+  /**
+   * Motion trail state for staging: the unit direction opposite to the motion (world space), the
+   * trail's length in world units (0 = none), and its look (null without a staging clip).
+   */
+  trail: { direction: Vector3; length: number; appearance: TrailAppearance | null };
 }

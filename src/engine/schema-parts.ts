@@ -20,3 +20,6 @@ export function rangedVec3(min: number, max: number) {
   const component = z.number().min(min).max(max);
   return z.tuple([component, component, component]);
 }
+
+/** A colour as the colour picker gives it. */
+export const hexColor = z.string().regex(/^#[0-9a-fA-F]{6}$/, 'expected a colour like "#ff8800"');

@@ -8,6 +8,7 @@ import { bendAction } from './actions/bend';
 import { motionPathAction } from './actions/motion-path';
 import { rotateAction } from './actions/rotate';
 import { scaleAction } from './actions/scale';
+import { trailAction } from './actions/trail';
 import { anticipationEffect } from './effects/anticipation';
 import { arcEffect } from './effects/arc';
 import { bendEffect } from './effects/bend';
@@ -16,6 +17,7 @@ import { motionPathEffect } from './effects/motion-path';
 import { rotateEffect } from './effects/rotate';
 import { scaleEffect } from './effects/scale';
 import { squashStretchEffect } from './effects/squash-stretch';
+import { stagingEffect } from './effects/staging';
 import type { ActionModule, EffectModule, FieldSpec } from './types';
 
 /** paper §5.1.3: the Action nodes. */
@@ -25,6 +27,7 @@ export const ACTIONS = {
   scale: scaleAction,
   bend: bendAction,
   arc: arcAction,
+  trail: trailAction,
 } as const;
 
 /** paper §4.2: the preset library, in the order the library shows it. */
@@ -36,6 +39,7 @@ export const EFFECTS = {
   squashStretch: squashStretchEffect,
   followThrough: followThroughEffect,
   arc: arcEffect,
+  staging: stagingEffect,
   anticipation: anticipationEffect,
 } as const;
 

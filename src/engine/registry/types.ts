@@ -12,10 +12,11 @@ import type { Pose } from '../pose';
 
 /**
  * When an Action runs within a frame. Transforms come first and record the motion context that
- * the lattice writers read (follow through reads the speed, arc the path).
+ * the lattice writers read (follow through reads the speed, arc the path); shader Actions (the
+ * motion trail) write the pose's render state last, after the lattice.
  */
-export type Phase = 'position' | 'orientation' | 'lattice';
-export const PHASE_ORDER: Readonly<Record<Phase, number>> = { position: 0, orientation: 1, lattice: 2 };
+export type Phase = 'position' | 'orientation' | 'lattice' | 'shader';
+export const PHASE_ORDER: Readonly<Record<Phase, number>> = { position: 0, orientation: 1, lattice: 2, shader: 3 };
 
 /**
  * What a track contributes outside its clips. Before its first clip a track contributes nothing
@@ -39,6 +40,12 @@ export interface MotionContext {
   path: BakedPath | null;
   progress: number;
   clipStart: number;
+  /**
+   * The Animation curve of the motion path clip placing the object and its local time (flipped
+   * for Reverse), for Actions that take the motion path's time (paper Figure 6: staging).
+   */
+  curve: PackedCurve | null;
+  local: number;
 }
 
 /** One object's state within an evaluation; preallocated, reset at the start of every frame. */
@@ -96,6 +103,8 @@ export type FieldSpec = {
   | { kind: 'vec3'; unit?: string }
   | { kind: 'slider'; step: number; unit?: string }
   | { kind: 'checkbox' }
+  /** A '#rrggbb' colour. */
+  | { kind: 'color' }
   /** One of the scene's motion paths. */
   | { kind: 'path' }
 );

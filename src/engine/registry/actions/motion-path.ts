@@ -67,6 +67,8 @@ export const motionPathAction = defineAction({
     motion.clipStart = sample.start;
     motion.path = path;
     motion.progress = progress;
+    motion.curve = sample.curve;
+    motion.local = sample.local;
     samplePathAt(path, sample, motion.position, motion.tangent);
     // d position / dt = path length · d progress / dt, along the tangent (the baked path is
     // parametrised by arc length).
