@@ -227,3 +227,44 @@ export function Section({ title, children }: { title: string; children: ReactNod
     </section>
   );
 }
+
+/**
+ * A colour picker: picking previews live and is one undo step, ended by the native change event
+ * (React's onChange is the input event) or by leaving the field.
+ */
+export function ColorField({ label, value, mixed, edit }: { label: string; value: string; mixed?: boolean; edit(doc: SceneDoc, value: string): SceneDoc }) {
+  const id = useId();
+  const picking = useRef(false);
+  const finish = () => {
+    if (!picking.current) return;
+    picking.current = false;
+    useScene.getState().commitGesture();
+  };
+  return (
+    <div className="field">
+      <label htmlFor={id}>{label}</label>
+      <span className="entry">
+        <input
+          id={id}
+          type="color"
+          value={value}
+          onChange={(event) => {
+            const color = event.currentTarget.value;
+            const store = useScene.getState();
+            if (!picking.current) {
+              picking.current = true;
+              store.beginGesture(`change ${label}`);
+            }
+            store.preview((doc) => edit(doc, color));
+          }}
+          ref={(input) => {
+            input?.addEventListener('change', finish);
+            return () => input?.removeEventListener('change', finish);
+          }}
+          onBlur={finish}
+        />
+        <code className="colour-value">{mixed ? MIXED : value}</code>
+      </span>
+    </div>
+  );
+}

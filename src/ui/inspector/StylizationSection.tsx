@@ -10,7 +10,7 @@ import { isMixed } from '../../store/multi-clip-edits';
 import { useScene } from '../../store/scene-store';
 import { paramRange } from '../fields/ranges';
 import { applyParam, setClipsParam } from './clip-edits';
-import { CheckboxField, Section, SelectField, SliderField, Vec3Field } from './ParamFields';
+import { CheckboxField, ColorField, Section, SelectField, SliderField, Vec3Field } from './ParamFields';
 
 interface FieldProps {
   field: FieldSpec;
@@ -41,6 +41,8 @@ function ParamField({ field, clips, schema, paths }: FieldProps) {
       return <SelectField label={field.label} value={String(value)} mixed={mixed} options={field.options} onChange={set} />;
     case 'checkbox':
       return <CheckboxField label={field.label} checked={value === true} mixed={mixed} onChange={set} />;
+    case 'color':
+      return <ColorField label={field.label} value={String(value)} mixed={mixed} edit={(doc, next) => setClipsParam(doc, ids, field.key, next)} />;
     case 'vec3': {
       const axisMixed = [0, 1, 2].map((axis) => isMixed(values.map((v) => (v as Vec3)[axis]))) as [boolean, boolean, boolean];
       return (

@@ -13,6 +13,7 @@ import { useUi } from '../../store/ui-store';
 import { loadCustomModel } from './custom-models';
 import { createFfdUniforms, patch } from './ffd-material';
 import { LatticeCage } from './LatticeCage';
+import { TrailMesh } from './TrailMesh';
 import type { MeshRegistry } from './mesh-registry';
 import { gizmoEngaged } from './TransformGizmo';
 
@@ -81,6 +82,7 @@ export function CustomModelMesh({ object, selected, registry }: Props) {
       userData={{ placeholder }}
     >
       {selected && showLattice && <LatticeCage box={box} uniforms={uniforms} />}
+      <TrailMesh objectId={object.id} geometry={geometry} ffd={uniforms} registry={registry} />
     </mesh>
   );
 }

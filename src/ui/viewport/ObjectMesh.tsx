@@ -8,6 +8,7 @@ import type { SceneObject } from '../../engine/schema';
 import { useUi } from '../../store/ui-store';
 import { createFfdMaterials } from './ffd-material';
 import { LatticeCage } from './LatticeCage';
+import { TrailMesh } from './TrailMesh';
 import type { MeshRegistry } from './mesh-registry';
 import { gizmoEngaged } from './TransformGizmo';
 
@@ -62,6 +63,7 @@ export function ObjectMesh({ object, selected, registry }: Props) {
       visible={!object.hidden}
     >
       {selected && showLattice && <LatticeCage box={box} uniforms={materials.uniforms} />}
+      {!isFloor && <TrailMesh objectId={object.id} geometry={geometry} ffd={materials.uniforms} registry={registry} />}
     </mesh>
   );
 }

@@ -2,13 +2,14 @@
 // poses into the meshes. Renders on demand: playhead or document changes request a frame, and
 // playback requests the next one, so an idle scene costs nothing.
 import { useFrame, useThree } from '@react-three/fiber';
-import { useRef } from 'react';
+import { useEffect, useRef } from 'react';
 import { evaluate } from '../../engine/evaluate';
 import { advancePlayhead, usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
 import { useStoreSubscription } from '../hooks/useStoreSubscription';
 import { recordFrameDrawn, recordFrameStart } from './frame-probe';
 import type { MeshRegistry } from './mesh-registry';
+import { setTrailTextureListener } from './trail-material';
 
 const MAX_FRAME_STEP = 0.1;
 
@@ -17,6 +18,7 @@ export function PoseDriver({ registry }: { registry: MeshRegistry }) {
   const wasPlaying = useRef(false);
 
   useStoreSubscription(() => invalidate(), [usePlayback, useScene]);
+  useEffect(() => setTrailTextureListener(() => invalidate()), [invalidate]);
 
   useFrame((_, delta) => {
     recordFrameStart();
@@ -25,7 +27,8 @@ export function PoseDriver({ registry }: { registry: MeshRegistry }) {
     // The clock runs while idle; the first frame of playback must not jump by the idle time.
     if (playing) advancePlayhead(wasPlaying.current ? Math.min(delta, MAX_FRAME_STEP) : 0, doc.settings.duration);
     wasPlaying.current = playing;
-    registry.applyPoses(evaluate(doc, usePlayback.getState().time));
+    const time = usePlayback.getState().time;
+    registry.applyPoses(evaluate(doc, time), time);
     if (playing) invalidate();
   }, -1);
   // After r3f's own render (priority 1 takes over rendering, so render here explicitly).
