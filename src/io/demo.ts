@@ -7,7 +7,7 @@ import { parseScene } from './restore';
 /** The bundled demo scenes, in the order the Scene menu lists them. */
 export const DEMO_SCENES = {
   ball: { label: 'Bouncing ball and fish (Figure 2 e–h)', source: demoScene },
-  duck: { label: 'Duck dash (Figure 2 a–c)', source: duckScene },
+  duck: { label: 'Duck dash (Figure 2 a–d)', source: duckScene },
   hop: { label: 'Hopping duck (five presets on one object)', source: hopScene },
 } as const;
 export type DemoName = keyof typeof DEMO_SCENES;

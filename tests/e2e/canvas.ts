@@ -117,3 +117,106 @@ export async function openFirstDemo(page: Page): Promise<void> {
   await page.waitForFunction(() => (document.querySelector('input[aria-label="Scene name"]') as HTMLInputElement | null)?.value === 'First demo');
   await nextFrames(page, 3);
 }
+
+/** The pixels the viewport shows now (RGBA, device pixels), and the CSS-to-device scale. */
+export interface Frame {
+  width: number;
+  height: number;
+  scale: number;
+  data: number[];
+}
+
+export async function captureFrame(page: Page): Promise<Frame> {
+  return page.evaluate(() => {
+    const canvas = document.querySelector('.viewport canvas') as HTMLCanvasElement;
+    const copy = document.createElement('canvas');
+    copy.width = canvas.width;
+    copy.height = canvas.height;
+    const context = copy.getContext('2d')!;
+    context.drawImage(canvas, 0, 0);
+    return { width: copy.width, height: copy.height, scale: canvas.width / canvas.clientWidth, data: Array.from(context.getImageData(0, 0, copy.width, copy.height).data) };
+  });
+}
+
+/**
+ * How many pixels differ (by more than `tolerance` summed over RGB) between two frames, within
+ * the columns [fromX, toX) given in CSS pixels.
+ */
+export function changedPixels(a: Frame, b: Frame, fromX: number, toX: number, tolerance = 30): number {
+  let count = 0;
+  const x0 = Math.max(0, Math.floor(fromX * a.scale)), x1 = Math.min(a.width, Math.ceil(toX * a.scale));
+  for (let y = 0; y < a.height; y++) {
+    for (let x = x0; x < x1; x++) {
+      const i = 4 * (y * a.width + x);
+      if (Math.abs(a.data[i]! - b.data[i]!) + Math.abs(a.data[i + 1]! - b.data[i + 1]!) + Math.abs(a.data[i + 2]! - b.data[i + 2]!) > tolerance) count++;
+    }
+  }
+  return count;
+}
+
+/**
+ * The midline of a colour's blob: for each column, the mean y of its pixels (CSS pixels). Sag is
+ * how far the middle fifth of the columns sits below the outer fifths (screen y grows down), so a
+ * body bent like a U has a positive sag and one bent like an ∩ a negative one.
+ */
+export async function midlineSag(page: Page, colour: ColourClass): Promise<number> {
+  const blob = await findColour(page, colour);
+  return page.evaluate(({ wanted, blob }) => {
+    const canvas = document.querySelector('.viewport canvas') as HTMLCanvasElement;
+    const copy = document.createElement('canvas');
+    copy.width = canvas.width;
+    copy.height = canvas.height;
+    const context = copy.getContext('2d')!;
+    context.drawImage(canvas, 0, 0);
+    const { data } = context.getImageData(0, 0, copy.width, copy.height);
+    const scale = canvas.width / canvas.clientWidth;
+    const x0 = Math.round(blob.minX * scale), x1 = Math.round(blob.maxX * scale);
+    const columnMean = (x: number) => {
+      let n = 0, sum = 0;
+      for (let y = 0; y < copy.height; y++) {
+        const i = 4 * (y * copy.width + x);
+        const r = data[i]!, g = data[i + 1]!, b = data[i + 2]!;
+        const match = wanted === 'blue' ? b > 110 && b > r + 50 && b > g + 20 : wanted === 'red' ? r > 110 && r > 2 * g && r > 2 * b : r > 90 && g > 0.72 * r && g < 1.05 * r && b < 0.5 * g;
+        if (match) { n++; sum += y; }
+      }
+      return n ? sum / n : NaN;
+    };
+    const band = (from: number, to: number) => {
+      let n = 0, sum = 0;
+      for (let x = Math.round(x0 + from * (x1 - x0)); x < x0 + to * (x1 - x0); x++) {
+        const m = columnMean(x);
+        if (!Number.isNaN(m)) { n++; sum += m; }
+      }
+      return sum / n;
+    };
+    return (band(0.4, 0.6) - (band(0.1, 0.3) + band(0.7, 0.9)) / 2) / scale;
+  }, { wanted: colour, blob });
+}
+
+/**
+ * The mean x (CSS pixels) of a colour's pixels in the top `fraction` of its blob's height: where
+ * the object's top is, across the screen.
+ */
+export async function topCentreX(page: Page, colour: ColourClass, fraction = 0.3): Promise<number> {
+  const blob = await findColour(page, colour);
+  return page.evaluate(({ wanted, blob, fraction }) => {
+    const canvas = document.querySelector('.viewport canvas') as HTMLCanvasElement;
+    const copy = document.createElement('canvas');
+    copy.width = canvas.width;
+    copy.height = canvas.height;
+    const context = copy.getContext('2d')!;
+    context.drawImage(canvas, 0, 0);
+    const { data } = context.getImageData(0, 0, copy.width, copy.height);
+    const scale = canvas.width / canvas.clientWidth;
+    let n = 0, sum = 0;
+    for (let y = Math.round(blob.minY * scale); y <= (blob.minY + fraction * (blob.maxY - blob.minY)) * scale; y++) {
+      for (let x = 0; x < copy.width; x++) {
+        const i = 4 * (y * copy.width + x);
+        const r = data[i]!, g = data[i + 1]!, b = data[i + 2]!;
+        const match = wanted === 'blue' ? b > 110 && b > r + 50 && b > g + 20 : wanted === 'red' ? r > 110 && r > 2 * g && r > 2 * b : r > 90 && g > 0.72 * r && g < 1.05 * r && b < 0.5 * g;
+        if (match) { n++; sum += x; }
+      }
+    }
+    return sum / n / scale;
+  }, { wanted: colour, blob, fraction });
+}

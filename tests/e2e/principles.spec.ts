@@ -1,5 +1,6 @@
-import { expect, test } from '@playwright/test';
-import { findColour, openApp, openFile, setTime, waitForColour } from './canvas';
+import { expect, test, type Page } from '@playwright/test';
+import { readFileSync } from 'node:fs';
+import { captureFrame, changedPixels, findColour, midlineSag, openApp, openFile, setTime, topCentreX, waitForColour } from './canvas';
 
 // The principle presets as a person meets them: in the library, on the bundled demos, and in the
 // inspector; each checked on the canvas.
@@ -49,7 +50,7 @@ test('the duck demo: anticipation bends it back before the dash, follow through 
   await openApp(page);
   await page.getByRole('button', { name: 'Scene ▾' }).click();
   await page.getByRole('menuitem', { name: /Duck dash/ }).click();
-  await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue('Duck dash (paper Figure 2 a–c)');
+  await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue('Duck dash (paper Figure 2 a–d)');
   await setTime(page, 0);
   await waitForColour(page, 'yellow'); // the duck's model loads when the scene first needs it
   const rest = await findColour(page, 'yellow');
@@ -99,4 +100,77 @@ test('an arc clip with no motion path under it is drawn inactive, and the inspec
   await expect(clip).toHaveClass(/inactive/);
   await clip.click();
   await expect(page.getByRole('note')).toContainText('No motion path clip of this object runs during this clip');
+});
+
+async function openDuckDemo(page: Page): Promise<void> {
+  await openApp(page);
+  await page.getByRole('button', { name: 'Scene ▾' }).click();
+  await page.getByRole('menuitem', { name: /Duck dash/ }).first().click();
+  await setTime(page, 0);
+  await waitForColour(page, 'yellow');
+}
+
+test('staging: the duck’s trail adds pixels behind it as it dashes, none ahead; muting the track takes it away', async ({ page }) => {
+  await openDuckDemo(page);
+  await setTime(page, 1.8); // mid-dash, moving +X (screen right)
+  const trailed = await captureFrame(page);
+  await page.getByRole('button', { name: 'Mute Staging track of Duck' }).click();
+  await setTime(page, 1.8);
+  const plain = await captureFrame(page);
+  const duck = await findColour(page, 'yellow');
+  const width = duck.maxX - duck.minX;
+  const behind = changedPixels(plain, trailed, duck.minX - 2 * width, duck.minX);
+  const ahead = changedPixels(plain, trailed, duck.maxX + 2, duck.maxX + 2 * width);
+  expect(behind).toBeGreaterThan(1500);
+  expect(ahead).toBeLessThan(behind / 20);
+});
+
+test('a staging clip with no motion path under it is drawn inactive, and the inspector says why', async ({ page }) => {
+  await openApp(page);
+  const scene = {
+    format: 'sway-scene', version: 1, name: 'Lonely trail',
+    objects: [{ id: 'duck', name: 'Duck', model: 'duck', position: [0, 0.43, 0], color: '#f2c230' }],
+    tracks: [{ id: 's', target: { kind: 'object', id: 'duck' }, stylization: 'staging', clips: [{ id: 's1', start: 0, duration: 1, params: {} }] }],
+  };
+  await openFile(page, 'lonely-trail.json', JSON.stringify(scene));
+  const clip = page.getByRole('button', { name: 'Staging »' });
+  await expect(clip).toHaveClass(/inactive/);
+  await clip.click();
+  await expect(page.getByRole('note')).toContainText('No motion path clip of this object runs during this clip');
+  const inspector = page.getByRole('complementary', { name: 'Inspector' });
+  await expect(inspector.getByLabel('Staging Factor', { exact: true })).toHaveValue('1');
+  await expect(inspector.getByLabel('Trail Color')).toHaveValue('#ff6a3d');
+  await expect(inspector.getByLabel('Trail Texture')).toHaveValue('none');
+});
+
+test('follow through: while the duck dashes right its top lags to the left; muting the track straightens it', async ({ page }) => {
+  await openDuckDemo(page);
+  await page.getByRole('button', { name: 'Mute Staging track of Duck' }).click();
+  await setTime(page, 1.8);
+  const bent = await topCentreX(page, 'yellow');
+  const bentBody = await findColour(page, 'yellow');
+  await page.getByRole('button', { name: 'Mute Follow Through track of Duck' }).click();
+  await setTime(page, 1.8);
+  const upright = await topCentreX(page, 'yellow');
+  const uprightBody = await findColour(page, 'yellow');
+  expect(bent).toBeLessThan(upright - 15); // against the motion
+  expect(Math.abs(bentBody.maxY - uprightBody.maxY)).toBeLessThan(4); // bent from its bottom: the feet stay
+});
+
+test('arc: the fish bends along the valley it swims through; muting the track leaves it straight', async ({ page }) => {
+  await openApp(page);
+  await openFile(page, 'arc-fish.sway.json', readFileSync(new URL('./fixtures/arc-fish.json', import.meta.url), 'utf8'));
+  await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue('Arc fish');
+  await setTime(page, 1.5); // at the bottom of the valley, the path curving up at both ends
+  await waitForColour(page, 'blue');
+  const curved = await midlineSag(page, 'blue');
+  const curvedFrame = await captureFrame(page);
+  await page.getByRole('button', { name: 'Mute Arc track of Fish' }).click();
+  await setTime(page, 1.5);
+  const straight = await midlineSag(page, 'blue');
+  const straightFrame = await captureFrame(page);
+  const fish = await findColour(page, 'blue');
+  // Bent like a U: its middle sits lower than its ends, relative to the straight fish.
+  expect(curved - straight).toBeGreaterThan(4);
+  expect(changedPixels(straightFrame, curvedFrame, fish.minX - 20, fish.maxX + 20)).toBeGreaterThan(800);
 });
