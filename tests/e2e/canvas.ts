@@ -139,19 +139,22 @@ export async function captureFrame(page: Page): Promise<Frame> {
 }
 
 /**
- * How many pixels differ (by more than `tolerance` summed over RGB) between two frames, within
- * the columns [fromX, toX) given in CSS pixels.
+ * The pixels that differ (by more than `tolerance` summed over RGB) between two frames, within
+ * the columns [fromX, toX) given in CSS pixels: how many, and the rows they span (CSS pixels).
  */
-export function changedPixels(a: Frame, b: Frame, fromX: number, toX: number, tolerance = 30): number {
-  let count = 0;
+export function changedRegion(a: Frame, b: Frame, fromX: number, toX: number, tolerance = 30): { count: number; minY: number; maxY: number } {
+  let count = 0, minY = Infinity, maxY = -Infinity;
   const x0 = Math.max(0, Math.floor(fromX * a.scale)), x1 = Math.min(a.width, Math.ceil(toX * a.scale));
   for (let y = 0; y < a.height; y++) {
     for (let x = x0; x < x1; x++) {
       const i = 4 * (y * a.width + x);
-      if (Math.abs(a.data[i]! - b.data[i]!) + Math.abs(a.data[i + 1]! - b.data[i + 1]!) + Math.abs(a.data[i + 2]! - b.data[i + 2]!) > tolerance) count++;
+      if (Math.abs(a.data[i]! - b.data[i]!) + Math.abs(a.data[i + 1]! - b.data[i + 1]!) + Math.abs(a.data[i + 2]! - b.data[i + 2]!) <= tolerance) continue;
+      count++;
+      if (y < minY) minY = y;
+      if (y > maxY) maxY = y;
     }
   }
-  return count;
+  return { count, minY: minY / a.scale, maxY: maxY / a.scale };
 }
 
 /**

@@ -1,6 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
-import { captureFrame, changedPixels, findColour, midlineSag, openApp, openFile, setTime, topCentreX, waitForColour } from './canvas';
+import { captureFrame, changedRegion, findColour, midlineSag, openApp, openFile, setTime, topCentreX, waitForColour } from './canvas';
 
 // The principle presets as a person meets them: in the library, on the bundled demos, and in the
 // inspector; each checked on the canvas.
@@ -119,10 +119,42 @@ test('staging: the duck’s trail adds pixels behind it as it dashes, none ahead
   const plain = await captureFrame(page);
   const duck = await findColour(page, 'yellow');
   const width = duck.maxX - duck.minX;
-  const behind = changedPixels(plain, trailed, duck.minX - 2 * width, duck.minX);
-  const ahead = changedPixels(plain, trailed, duck.maxX + 2, duck.maxX + 2 * width);
+  const behind = changedRegion(plain, trailed, duck.minX - 2 * width, duck.minX).count;
+  const ahead = changedRegion(plain, trailed, duck.maxX + 2, duck.maxX + 2 * width).count;
   expect(behind).toBeGreaterThan(1500);
   expect(ahead).toBeLessThan(behind / 20);
+});
+
+test('staging: the trail deforms with the lattice — under a squashing Scale clip it is as flat as the ball', async ({ page }) => {
+  await openApp(page);
+  const scene = {
+    format: 'sway-scene', version: 1, name: 'Flat trail', settings: { fps: 30, duration: 2 },
+    objects: [{ id: 'ball', name: 'Ball', model: 'ball', position: [-3, 1.5, 0], color: '#e8412c' }],
+    paths: [{ id: 'p', name: 'Line', points: [[-3, 1.5, 0], [3, 1.5, 0]], smoothness: 0 }],
+    tracks: [
+      { id: 'm', target: { kind: 'object', id: 'ball' }, stylization: 'motionPath', clips: [{ id: 'm1', start: 0, duration: 2, params: { pathId: 'p' } }] },
+      { id: 's', target: { kind: 'object', id: 'ball' }, stylization: 'staging', clips: [{ id: 's1', start: 0, duration: 2, params: { stagingFactor: 1.5, trailTransparency: 0.2 } }] },
+      { id: 'f', target: { kind: 'object', id: 'ball' }, stylization: 'scale', clips: [{ id: 'f1', start: 0, duration: 2, params: { startScale: [1, 0.35, 1], endScale: [1, 0.35, 1] } }] },
+    ],
+  };
+  await openFile(page, 'flat-trail.json', JSON.stringify(scene));
+  await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue('Flat trail');
+  const trailExtent = async () => {
+    await setTime(page, 1);
+    const trailed = await captureFrame(page);
+    await page.getByRole('button', { name: 'Mute Staging track of Ball' }).click();
+    await setTime(page, 1);
+    const plain = await captureFrame(page);
+    await page.getByRole('button', { name: 'Mute Staging track of Ball' }).click(); // a toggle: back on
+    const ball = await findColour(page, 'red');
+    const region = changedRegion(plain, trailed, ball.minX - 3 * (ball.maxX - ball.minX), ball.minX);
+    return { height: region.maxY - region.minY, count: region.count };
+  };
+  const flat = await trailExtent();
+  await page.getByRole('button', { name: 'Mute Scale track of Ball' }).click();
+  const round = await trailExtent();
+  expect(flat.count).toBeGreaterThan(500);
+  expect(flat.height).toBeLessThan(0.6 * round.height);
 });
 
 test('a staging clip with no motion path under it is drawn inactive, and the inspector says why', async ({ page }) => {
@@ -172,5 +204,5 @@ test('arc: the fish bends along the valley it swims through; muting the track le
   const fish = await findColour(page, 'blue');
   // Bent like a U: its middle sits lower than its ends, relative to the straight fish.
   expect(curved - straight).toBeGreaterThan(4);
-  expect(changedPixels(straightFrame, curvedFrame, fish.minX - 20, fish.maxX + 20)).toBeGreaterThan(800);
+  expect(changedRegion(straightFrame, curvedFrame, fish.minX - 20, fish.maxX + 20).count).toBeGreaterThan(800);
 });
