@@ -131,7 +131,7 @@ export function compileScene(doc: SceneDoc): CompiledScene {
     position: new Vector3(),
     quaternion: new Quaternion(),
     scale: new Vector3(1, 1, 1),
-    lattice: new Float32Array(LATTICE_FLOATS),
+    lattice: new Float64Array(LATTICE_FLOATS),
     trail: { direction: new Vector3(), length: 0, appearance: null },
   }));
   const latticeTracks = new Int32Array(doc.objects.length);

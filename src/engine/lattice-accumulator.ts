@@ -12,13 +12,13 @@ import { restCoordinate, type LatticeBox } from './ffd';
  * per-frame amount (set before it is added): a number passed to a call is boxed.
  */
 export interface LatticeWriter {
-  addTo(lattice: Float32Array): void;
+  addTo(lattice: Float64Array): void;
   /**
    * Optionally, the fused pass: writes the separable offsets given as 12 coefficients
    * ([4 · axis + index]) with its own displacement added, each point once. Returns false when it
    * cannot, and the accumulator expands and adds instead.
    */
-  writeOver?(lattice: Float32Array, separable: Float64Array): boolean;
+  writeOver?(lattice: Float64Array, separable: Float64Array): boolean;
 }
 
 const coefficients = new Float64Array(12);
@@ -58,7 +58,7 @@ export class LatticeAccumulator {
   }
 
   /** Writes the offsets of the 64 control points (xyz each) into `lattice`, and starts over. */
-  write(lattice: Float32Array): void {
+  write(lattice: Float64Array): void {
     if (!this.scaled && this.writerCount === 0) {
       if (this.deformed) lattice.fill(0);
       this.deformed = false;
@@ -85,7 +85,7 @@ export class LatticeAccumulator {
 }
 
 /** Writes the separable offsets, [4 · axis + index], to all 64 control points. */
-function expand(c: Float64Array, lattice: Float32Array): void {
+function expand(c: Float64Array, lattice: Float64Array): void {
   let w = 0;
   for (let k = 0; k < 4; k++) {
     const z = c[8 + k]!;

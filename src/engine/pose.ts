@@ -19,8 +19,11 @@ export interface Pose {
   position: Vector3;
   quaternion: Quaternion;
   scale: Vector3;
-  /** 64 control-point offsets from the rest lattice, xyz each (model space). */
-  lattice: Float32Array;
+  /**
+   * 64 control-point offsets from the rest lattice, xyz each (model space). Doubles, so the CPU
+   * deformation (tests, collision proxies) keeps the formulas' precision; the GPU gets floats.
+   */
+  lattice: Float64Array;
   /**
    * Motion trail state for staging: the unit direction opposite to the motion (world space), the
    * trail's length in world units (0 = none), and its look (null without a staging clip).

@@ -14,8 +14,8 @@ const duck = boxOf('duck');
 const fish = boxOf('fish');
 const mid = (box: LatticeBox, a: number) => (box.min[a]! + box.max[a]!) / 2;
 
-function latticeAt(doc: SceneDoc, t: number, id: string): Float32Array {
-  return Float32Array.from(evaluate(doc, t).find((p) => p.objectId === id)!.lattice);
+function latticeAt(doc: SceneDoc, t: number, id: string): Float64Array {
+  return Float64Array.from(evaluate(doc, t).find((p) => p.objectId === id)!.lattice);
 }
 
 function bentDoc(model: 'duck' | 'fish', params: Raw, clip: Raw = {}): SceneDoc {

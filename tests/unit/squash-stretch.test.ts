@@ -38,7 +38,7 @@ describe('volume-preserving scaling (paper §5.2: the Scale Axis by ScaleFactor,
       const doc = ballDoc([stretch('a', 0, 1, { scaleAxis, stretchFactor: 1.8 }), squash('b', 1, 1, { scaleAxis, squashFactor: 0.4 })]);
       for (const t of [0.25, 0.5, 1, 1.25, 1.5, 1.9]) {
         const [x, y, z] = factorsAt(doc, t);
-        expect(Math.abs(x * y * z - 1), `${scaleAxis} at ${t}`).toBeLessThan(1e-6);
+        expect(Math.abs(x * y * z - 1), `${scaleAxis} at ${t}`).toBeLessThan(1e-9);
       }
       const axis = 'XYZ'.indexOf(scaleAxis);
       expect(factorsAt(doc, 1)[axis]).toBeCloseTo(1.8, 5);

@@ -30,7 +30,7 @@ const snapshot = (pose: Pose) => ({
   trail: { direction: pose.trail.direction.toArray(), length: pose.trail.length },
 });
 
-const deformed = (box: LatticeBox, lattice: Float32Array, p: V3): V3 => {
+const deformed = (box: LatticeBox, lattice: Float64Array, p: V3): V3 => {
   const out: V3 = [0, 0, 0];
   deformVertex(box, lattice, p[0], p[1], p[2], out, 0);
   return out;

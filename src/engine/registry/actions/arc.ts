@@ -87,7 +87,7 @@ export class ArcWriter implements LatticeWriter {
     return true;
   }
 
-  addTo(lattice: Float32Array): void {
+  addTo(lattice: Float64Array): void {
     const k = this.amount;
     for (let i = 0; i < LATTICE_FLOATS; i++) lattice[i] = lattice[i]! + k * this.displacement[i]!;
   }

@@ -137,7 +137,7 @@ export class BendWriter implements LatticeWriter {
     return true;
   }
 
-  addTo(lattice: Float32Array): void {
+  addTo(lattice: Float64Array): void {
     if (!this.turn()) return;
     const offsets = this.pointOffset;
     for (let p = 0, w = 0; p < LATTICE_POINTS; p++, w += 3) {
@@ -152,7 +152,7 @@ export class BendWriter implements LatticeWriter {
    * The fused pass for the common case, one bend: writes the separable offsets (12 coefficients,
    * [4 · axis + index]) with the bend added, each control point once and without reading back.
    */
-  writeOver(lattice: Float32Array, separable: Float64Array): boolean {
+  writeOver(lattice: Float64Array, separable: Float64Array): boolean {
     if (!this.turn()) return false;
     const offsets = this.pointOffset;
     for (let k = 0, p = 0, w = 0; k < 4; k++) {

@@ -57,7 +57,7 @@ export class MotionBendWriter implements LatticeWriter {
     return true;
   }
 
-  addTo(lattice: Float32Array): void {
+  addTo(lattice: Float64Array): void {
     const k = this.curvature * this.amount;
     if (Math.abs(k) < 1e-12) return;
     const radius = 1 / k;
