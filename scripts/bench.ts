@@ -92,7 +92,7 @@ report('evaluate stress', stressFigure!);
 report('mixer stress', mixerFigure!);
 console.log(`# evaluate stress / mixer stress: ${(stressFigure!.median / mixerFigure!.median).toFixed(2)}× (medians)`);
 
-// The principle presets (motion path with squash pauses, squash and stretch, follow through, arc).
+// The principle presets (motion path with squash pauses, squash and stretch, follow through, arc, staging).
 const principlesResult = parseScene(principlesStressInput());
 if (!principlesResult.ok) throw new Error(principlesResult.errors.join('\n'));
 const principles = principlesResult.doc;
