@@ -77,7 +77,7 @@ const valueNoise = (u, v, cells) => {
   const sx = fx * fx * (3 - 2 * fx), sy = fy * fy * (3 - 2 * fy);
   return (at(0, 0) * (1 - sx) + at(1, 0) * sx) * (1 - sy) + (at(0, 1) * (1 - sx) + at(1, 1) * sx) * sy;
 };
-const smoke = (u, v) => 0.15 + 1.1 * (0.5 * valueNoise(u, v, 2) + 0.3 * valueNoise(u, v, 4) + 0.2 * valueNoise(u, v, 8)) ** 1.6;
+const smoke = (u, v) => 0.3 + 0.9 * (0.5 * valueNoise(u, v, 2) + 0.3 * valueNoise(u, v, 4) + 0.2 * valueNoise(u, v, 8)) ** 1.3;
 
 mkdirSync('public/textures', { recursive: true });
 for (const [name, shade] of Object.entries({ streaks, dots, smoke })) writeFileSync(`public/textures/trail-${name}.png`, png(shade));

@@ -53,7 +53,9 @@ void main() {
   ffdDeform(shrunk, normal, deformed, deformedNormal);
   float reach = length(trailOffset);
   vec3 direction = reach > 0.0 ? trailOffset / reach : vec3(1.0, 0.0, 0.0);
-  float facing = clamp(dot(deformedNormal, direction), 0.0, 1.0);
+  // Only the back draws out: a vertex near the silhouette that moved a little would slide out just
+  // over the object's own surface and tint it.
+  float facing = smoothstep(0.2, 1.0, dot(deformedNormal, direction));
   // Streaks: the noise varies across the trail (the rest position) and flickers with time.
   float noise = trailPerlin(position * (4.0 / size) + vec3(0.0, 0.0, 3.0 * trailTime));
   float along = facing * clamp(1.0 + 1.2 * noise, 0.2, 1.8);
@@ -74,9 +76,10 @@ varying float vAlong;
 varying vec2 vAcross;
 
 void main() {
-  // Fades towards the tail; Trail Texture masks it, running along the trail.
+  // Fades in just behind the object (where the trail's sheets pass close over its surface) and
+  // out towards the tail; Trail Texture masks it, running along the trail.
   float mask = mix(1.0, texture2D(trailMap, vec2(vAlong * 1.5, vAcross.x * 2.0)).r, trailMapOn);
-  float alpha = trailOpacity * (1.0 - 0.7 * clamp(vAlong, 0.0, 1.0)) * mask;
+  float alpha = trailOpacity * smoothstep(0.0, 0.2, vAlong) * (1.0 - 0.7 * clamp(vAlong, 0.0, 1.0)) * mask;
   if (alpha < 0.004) discard;
   gl_FragColor = vec4(trailColor, alpha);
   #include <tonemapping_fragment>
