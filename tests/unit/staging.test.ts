@@ -90,6 +90,27 @@ describe('the trail length (paper §5.2: Staging Factor × slope of the smoothed
     expect(trailAt(doc, 2.01).length).toBe(0); // after the clip: no trail (the motion is held, the trail rests)
   });
 
+  it('honours the staging clip’s Easing: with None and a high Start Speed its trail comes in faster than with Slow-in & Slow-out', () => {
+    const eased = trailAt(staged({ stagingClip: { easing: { mode: 'slowInSlowOut', startSpeed: 1, endSpeed: 1 } } }), 0.05).length;
+    const sudden = trailAt(staged({ stagingClip: { easing: { mode: 'none', startSpeed: 8, endSpeed: 1 } } }), 0.05).length;
+    expect(sudden).toBeGreaterThan(2 * eased);
+  });
+
+  it('stays finite at the extremes: Staging Factor 10 on a motion curve with huge tangents; none on a one-point path', () => {
+    const steep = staged({ staging: { stagingFactor: 10 }, motionExtra: { easing: { mode: 'none', startSpeed: 10, endSpeed: 10 } } });
+    for (const t of [0, 0.01, 0.5, 1, 1.99, 2]) {
+      const trail = trailAt(steep, t);
+      expect(Number.isFinite(trail.length) && trail.direction.toArray().every(Number.isFinite), `t = ${t}`).toBe(true);
+      expect(trail.length).toBeLessThanOrEqual(10 * 1.5 * ballLength + 1e-9);
+    }
+    const still = restore(rawScene({
+      objects: [object('ball', 'ball')],
+      paths: [{ id: 'p', name: 'p', points: [[0, 0, 0]], smoothness: 0 }],
+      tracks: [track('m', 'motionPath', 'ball', [linearClip('m1', 0, 2, { pathId: 'p' })]), track('s', 'staging', 'ball', [linearClip('s1', 0, 2, {})])],
+    }));
+    expect(trailAt(still, 1)).toMatchObject({ length: 0, appearance: null });
+  });
+
   it('vanishes in a squash pause, where the motion stops', () => {
     const doc = staged({ extraTracks: [track('q', 'squashStretch', 'ball', [linearClip('q1', 0.9, 0.2, { squashOrStretch: 'squash' })])] });
     expect(trailAt(doc, 1).length).toBe(0);

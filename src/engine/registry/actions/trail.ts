@@ -10,11 +10,11 @@
 // measure the trail in object lengths (the largest side of the object's box, in the world), so a
 // factor means the same on a small and a large object. The clip's own curve fades it in and out.
 import { z } from 'zod';
-import { boxSize, type LatticeBox } from '../../ffd';
+import { boxSize } from '../../ffd';
 import { sampleSmoothedCurve, type CurveSample } from '../../curve';
 import { TRAIL_TEXTURES, type TrailAppearance } from '../../pose';
 import { hexColor } from '../../schema-parts';
-import { defineAction, type ObjectFrame } from '../types';
+import { defineAction } from '../types';
 
 export const trailParams = z.object({
   stagingFactor: z.number().min(0).max(10).default(1),
@@ -28,17 +28,13 @@ const TEXTURE_LABELS: Record<(typeof TRAIL_TEXTURES)[number], string> = { none: 
 interface PreparedTrail {
   factor: number;
   appearance: TrailAppearance;
-  box: LatticeBox;
+  /** The sides of the object's box (model units), xyz. */
+  size: Float64Array;
 }
 
 const smoothed: CurveSample = { local: 0.5, progress: 0.5, progressRate: 0.5 };
 const MIN_SPEED = 1e-9;
 
-/** The object's length in the world: its box's largest side, times its own scale. */
-export function objectLength(box: LatticeBox, frame: Pick<ObjectFrame, 'baseScale'>): number {
-  const s = frame.baseScale;
-  return Math.max(boxSize(box, 0) * Math.abs(s.x), boxSize(box, 1) * Math.abs(s.y), boxSize(box, 2) * Math.abs(s.z));
-}
 
 export const trailAction = defineAction({
   type: 'trail',
@@ -56,7 +52,7 @@ export const trailAction = defineAction({
   prepare: (p, target): PreparedTrail => ({
     factor: p.stagingFactor,
     appearance: { color: p.trailColor, opacity: 1 - p.trailTransparency, texture: p.trailTexture },
-    box: target.box,
+    size: Float64Array.of(boxSize(target.box, 0), boxSize(target.box, 1), boxSize(target.box, 2)),
   }),
   apply(prepared, sample, frame) {
     const motion = frame.motion;
@@ -66,11 +62,16 @@ export const trailAction = defineAction({
     const slope = Math.abs(smoothed.progressRate);
     if (slope === 0) return;
     const trail = frame.pose.trail;
-    trail.length = sample.progress * prepared.factor * slope * objectLength(prepared.box, frame);
-    // Opposite to the motion: against the velocity (a Reverse clip runs against the tangent).
+    // Opposite to the motion: against the velocity (a Reverse clip runs against the tangent);
+    // where the curve is flat for an instant, against the tangent, as the motion path set it.
     const v = motion.velocity;
     const speed = v.length();
     if (speed > MIN_SPEED) trail.direction.copy(v).multiplyScalar(-1 / speed);
+    else if (trail.direction.lengthSq() === 0) return; // a path of one point: no motion to trail
+    // In object lengths: the largest side of its box in the world (times its own scale).
+    const size = prepared.size, scale = frame.baseScale;
+    const length = Math.max(size[0]! * Math.abs(scale.x), size[1]! * Math.abs(scale.y), size[2]! * Math.abs(scale.z));
+    trail.length = sample.progress * prepared.factor * slope * length;
     trail.appearance = prepared.appearance;
   },
 });
