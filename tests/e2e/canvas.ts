@@ -118,43 +118,60 @@ export async function openFirstDemo(page: Page): Promise<void> {
   await nextFrames(page, 3);
 }
 
-/** The pixels the viewport shows now (RGBA, device pixels), and the CSS-to-device scale. */
-export interface Frame {
-  width: number;
-  height: number;
-  scale: number;
-  data: number[];
-}
-
-export async function captureFrame(page: Page): Promise<Frame> {
-  return page.evaluate(() => {
+/**
+ * Keeps the pixels the viewport shows now in the page under `name`, for changedRegion (frames
+ * stay in the page: sending a whole canvas out to the test is slow).
+ */
+export async function captureFrame(page: Page, name: string): Promise<void> {
+  await page.evaluate((key) => {
     const canvas = document.querySelector('.viewport canvas') as HTMLCanvasElement;
     const copy = document.createElement('canvas');
     copy.width = canvas.width;
     copy.height = canvas.height;
     const context = copy.getContext('2d')!;
     context.drawImage(canvas, 0, 0);
-    return { width: copy.width, height: copy.height, scale: canvas.width / canvas.clientWidth, data: Array.from(context.getImageData(0, 0, copy.width, copy.height).data) };
-  });
+    const store = ((window as unknown as { __swayFrames?: Record<string, ImageData> }).__swayFrames ??= {});
+    store[key] = context.getImageData(0, 0, copy.width, copy.height);
+  }, name);
+}
+
+/** Pixels that differ between two captured frames, and what they look like in the second. */
+export interface ChangedRegion {
+  count: number;
+  /** The rows they span, CSS pixels. */
+  minY: number;
+  maxY: number;
+  /** Their mean colour in the second frame. */
+  r: number;
+  g: number;
+  b: number;
 }
 
 /**
- * The pixels that differ (by more than `tolerance` summed over RGB) between two frames, within
- * the columns [fromX, toX) given in CSS pixels: how many, and the rows they span (CSS pixels).
+ * The pixels that differ (by more than `tolerance` summed over RGB) between captured frames `a`
+ * and `b`, within the columns [fromX, toX) given in CSS pixels.
  */
-export function changedRegion(a: Frame, b: Frame, fromX: number, toX: number, tolerance = 30): { count: number; minY: number; maxY: number } {
-  let count = 0, minY = Infinity, maxY = -Infinity;
-  const x0 = Math.max(0, Math.floor(fromX * a.scale)), x1 = Math.min(a.width, Math.ceil(toX * a.scale));
-  for (let y = 0; y < a.height; y++) {
-    for (let x = x0; x < x1; x++) {
-      const i = 4 * (y * a.width + x);
-      if (Math.abs(a.data[i]! - b.data[i]!) + Math.abs(a.data[i + 1]! - b.data[i + 1]!) + Math.abs(a.data[i + 2]! - b.data[i + 2]!) <= tolerance) continue;
-      count++;
-      if (y < minY) minY = y;
-      if (y > maxY) maxY = y;
+export async function changedRegion(page: Page, a: string, b: string, fromX: number, toX: number, tolerance = 30): Promise<ChangedRegion> {
+  return page.evaluate(({ a, b, fromX, toX, tolerance }) => {
+    const store = (window as unknown as { __swayFrames: Record<string, ImageData> }).__swayFrames;
+    const first = store[a]!, second = store[b]!;
+    const canvas = document.querySelector('.viewport canvas') as HTMLCanvasElement;
+    const scale = canvas.width / canvas.clientWidth;
+    const p = first.data, q = second.data;
+    let count = 0, minY = Infinity, maxY = -Infinity, r = 0, g = 0, bl = 0;
+    const x0 = Math.max(0, Math.floor(fromX * scale)), x1 = Math.min(first.width, Math.ceil(toX * scale));
+    for (let y = 0; y < first.height; y++) {
+      for (let x = x0; x < x1; x++) {
+        const i = 4 * (y * first.width + x);
+        if (Math.abs(p[i]! - q[i]!) + Math.abs(p[i + 1]! - q[i + 1]!) + Math.abs(p[i + 2]! - q[i + 2]!) <= tolerance) continue;
+        count++;
+        r += q[i]!; g += q[i + 1]!; bl += q[i + 2]!;
+        if (y < minY) minY = y;
+        if (y > maxY) maxY = y;
+      }
     }
-  }
-  return { count, minY: minY / a.scale, maxY: maxY / a.scale };
+    return { count, minY: minY / scale, maxY: maxY / scale, r: r / count, g: g / count, b: bl / count };
+  }, { a, b, fromX, toX, tolerance });
 }
 
 /**

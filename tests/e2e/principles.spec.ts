@@ -113,16 +113,44 @@ async function openDuckDemo(page: Page): Promise<void> {
 test('staging: the duck’s trail adds pixels behind it as it dashes, none ahead; muting the track takes it away', async ({ page }) => {
   await openDuckDemo(page);
   await setTime(page, 1.8); // mid-dash, moving +X (screen right)
-  const trailed = await captureFrame(page);
+  await captureFrame(page, 'trailed');
   await page.getByRole('button', { name: 'Mute Staging track of Duck' }).click();
   await setTime(page, 1.8);
-  const plain = await captureFrame(page);
+  await captureFrame(page, 'plain');
   const duck = await findColour(page, 'yellow');
   const width = duck.maxX - duck.minX;
-  const behind = changedRegion(plain, trailed, duck.minX - 2 * width, duck.minX).count;
-  const ahead = changedRegion(plain, trailed, duck.maxX + 2, duck.maxX + 2 * width).count;
+  const behind = (await changedRegion(page, 'plain', 'trailed', duck.minX - 2 * width, duck.minX)).count;
+  const ahead = (await changedRegion(page, 'plain', 'trailed', duck.maxX + 2, duck.maxX + 2 * width)).count;
   expect(behind).toBeGreaterThan(1500);
   expect(ahead).toBeLessThan(behind / 20);
+});
+
+test('staging: Trail Color and Trail Transparency set in the inspector change the trail on the canvas', async ({ page }) => {
+  await openDuckDemo(page);
+  await page.getByRole('button', { name: 'Mute Staging track of Duck' }).click();
+  await setTime(page, 1.8);
+  await captureFrame(page, 'plain');
+  await page.getByRole('button', { name: 'Mute Staging track of Duck' }).click();
+  const duck = await findColour(page, 'yellow');
+  const behind = async () => {
+    await setTime(page, 1.8);
+    await captureFrame(page, 'trailed');
+    return changedRegion(page, 'plain', 'trailed', duck.minX - 2 * (duck.maxX - duck.minX), duck.minX);
+  };
+  await page.getByRole('button', { name: 'Staging »' }).click();
+  const inspector = page.getByRole('complementary', { name: 'Inspector' });
+  const orange = await behind();
+  expect(orange.r - orange.g).toBeGreaterThan(20);
+
+  await inspector.getByLabel('Trail Color').fill('#00c040');
+  const green = await behind();
+  expect(green.count).toBeGreaterThan(1000);
+  expect(green.g - green.r).toBeGreaterThan(20);
+
+  const transparency = inspector.getByLabel('Trail Transparency', { exact: true });
+  await transparency.fill('1');
+  await transparency.press('Enter');
+  expect((await behind()).count).toBeLessThan(50); // fully transparent: no trail to see
 });
 
 test('staging: the trail deforms with the lattice — under a squashing Scale clip it is as flat as the ball', async ({ page }) => {
@@ -141,13 +169,13 @@ test('staging: the trail deforms with the lattice — under a squashing Scale cl
   await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue('Flat trail');
   const trailExtent = async () => {
     await setTime(page, 1);
-    const trailed = await captureFrame(page);
+    await captureFrame(page, 'trailed');
     await page.getByRole('button', { name: 'Mute Staging track of Ball' }).click();
     await setTime(page, 1);
-    const plain = await captureFrame(page);
+    await captureFrame(page, 'plain');
     await page.getByRole('button', { name: 'Mute Staging track of Ball' }).click(); // a toggle: back on
     const ball = await findColour(page, 'red');
-    const region = changedRegion(plain, trailed, ball.minX - 3 * (ball.maxX - ball.minX), ball.minX);
+    const region = await changedRegion(page, 'plain', 'trailed', ball.minX - 3 * (ball.maxX - ball.minX), ball.minX);
     return { height: region.maxY - region.minY, count: region.count };
   };
   const flat = await trailExtent();
@@ -196,13 +224,13 @@ test('arc: the fish bends along the valley it swims through; muting the track le
   await setTime(page, 1.5); // at the bottom of the valley, the path curving up at both ends
   await waitForColour(page, 'blue');
   const curved = await midlineSag(page, 'blue');
-  const curvedFrame = await captureFrame(page);
+  await captureFrame(page, 'curved');
   await page.getByRole('button', { name: 'Mute Arc track of Fish' }).click();
   await setTime(page, 1.5);
   const straight = await midlineSag(page, 'blue');
-  const straightFrame = await captureFrame(page);
+  await captureFrame(page, 'straight');
   const fish = await findColour(page, 'blue');
   // Bent like a U: its middle sits lower than its ends, relative to the straight fish.
   expect(curved - straight).toBeGreaterThan(4);
-  expect(changedRegion(straightFrame, curvedFrame, fish.minX - 20, fish.maxX + 20).count).toBeGreaterThan(800);
+  expect((await changedRegion(page, 'straight', 'curved', fish.minX - 20, fish.maxX + 20)).count).toBeGreaterThan(800);
 });
