@@ -47,7 +47,7 @@ export interface CompiledScene {
   /** Each clip's Animation curve after phase 0 (Effects' rules and rewrites), by clip id. */
   curves: Map<string, readonly CurvePoint[]>;
   objects: CompiledObject[];
-  /** In evaluation order: by phase (position, orientation, lattice), then document order. */
+  /** In evaluation order: by phase (position, orientation, lattice, shader), then document order. */
   tracks: CompiledTrack[];
   frames: ObjectFrame[];
   poses: Pose[];
@@ -137,8 +137,8 @@ export function compileScene(doc: SceneDoc): CompiledScene {
     position: new Vector3(),
     quaternion: new Quaternion(),
     scale: new Vector3(1, 1, 1),
-    lattice: new Float32Array(LATTICE_FLOATS),
-    trail: { direction: new Vector3(), length: 0.5 }, // a double field; evaluate sets it
+    lattice: new Float64Array(LATTICE_FLOATS),
+    trail: { direction: new Vector3(), length: 0.5, appearance: null }, // length a fraction, so a double field; evaluate sets it
   }));
   const latticeTracks = new Int32Array(doc.objects.length);
   for (const track of tracks) if (track.action.phase === 'lattice') for (const o of track.targets) latticeTracks[o]!++;
@@ -148,7 +148,7 @@ export function compileScene(doc: SceneDoc): CompiledScene {
     baseQuaternion: object.baseQuaternion,
     baseScale: object.baseScale,
     // Numbers start as fractions so V8 stores the fields as doubles (evaluate resets them each frame).
-    motion: { position: new Vector3(), velocity: new Vector3(), tangent: new Vector3(), path: null, progress: 0.5, clipStart: -Infinity },
+    motion: { position: new Vector3(), velocity: new Vector3(), tangent: new Vector3(), path: null, progress: 0.5, clipStart: -Infinity, curve: null, local: 0.5 },
     align: new Quaternion(),
     spin: new Quaternion(),
     lattice: new LatticeAccumulator(object.box, latticeTracks[o]!),

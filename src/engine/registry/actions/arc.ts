@@ -95,7 +95,7 @@ export class ArcWriter implements LatticeWriter {
     return true;
   }
 
-  addTo(lattice: Float32Array): void {
+  addTo(lattice: Float64Array): void {
     const k = this.amount[0]!;
     for (let i = 0; i < LATTICE_FLOATS; i++) lattice[i] = lattice[i]! + k * this.displacement[i]!;
   }
