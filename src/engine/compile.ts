@@ -3,7 +3,7 @@
 // once per target object, tracks ordered by phase, and one reusable frame per object.
 // Compiled once per document object (documents are immutable; an edit makes a new one).
 import { Euler, Quaternion, Vector3 } from 'three';
-import { trackCluster, type ResolvedCluster } from './cluster';
+import { runningCluster, type ResolvedCluster } from './cluster';
 import { packCurve, type PackedCurve } from './curve';
 import { LATTICE_FLOATS, type LatticeBox } from './ffd';
 import { LatticeAccumulator } from './lattice-accumulator';
@@ -90,7 +90,9 @@ export function compileScene(doc: SceneDoc): CompiledScene {
     const memberIds = track.target.kind === 'object' ? [track.target.id] : (groups.get(track.target.id) ?? []);
     const targets = Int32Array.from(memberIds.map((id) => objectIndex.get(id) ?? -1).filter((i) => i >= 0));
     if (targets.length === 0) continue;
-    const cluster = trackCluster(doc, track);
+    // An incomplete cluster runs nothing (its clips are drawn inactive, requirements.ts).
+    const cluster = runningCluster(doc, track);
+    if (!cluster) continue;
     const effect = effectModule(track.stylization);
     const siblings = [...track.clips].sort((a, b) => a.start - b.start);
     const sites = siblings.map((clip, index): CurveSite => ({

@@ -11,11 +11,12 @@ export interface PresetInfo {
   icon: string;
 }
 
-export const PRESETS: readonly PresetInfo[] = STYLIZATIONS.map((stylization) => {
+export const PRESETS: readonly PresetInfo[] = STYLIZATIONS.filter((stylization) => !effectModule(stylization).custom).map((stylization) => {
   const { label, description, icon } = effectModule(stylization);
   return { stylization, label, description, icon };
 });
 
 export function presetInfo(stylization: Stylization): PresetInfo {
-  return PRESETS.find((p) => p.stylization === stylization)!;
+  const { label, description, icon } = effectModule(stylization);
+  return PRESETS.find((p) => p.stylization === stylization) ?? { stylization, label, description, icon };
 }

@@ -5,9 +5,10 @@ import modelCatalog from './model-catalog.json';
 import { shapeSchema } from './path-shapes';
 import { id, vec3 } from './schema-parts';
 import { ACTION_TYPES, STYLIZATIONS } from './registry';
+import { HANDLE_TYPES } from './graph-handles';
 
 export const SCENE_FORMAT = 'sway-scene';
-export const SCENE_VERSION = 1;
+export const SCENE_VERSION = 2;
 
 /** Hard limits that keep a hostile document from exhausting memory or the frame budget. */
 export const LIMITS = {
@@ -141,15 +142,21 @@ const nodePosition = z.object({ x: finite, y: finite }).default({ x: 0, y: 0 });
 export const graphNodeSchema = z.discriminatedUnion('kind', [
   z.object({ id, kind: z.literal('animation'), position: nodePosition, curve: z.array(curvePointSchema).min(2).max(LIMITS.curvePoints) }),
   z.object({ id, kind: z.literal('action'), position: nodePosition, action: z.enum(ACTION_TYPES) }),
-  z.object({ id, kind: z.literal('effect'), position: nodePosition, stylization: z.enum([...STYLIZATIONS, 'custom']) }),
+  /** Its Stylization Type: a preset's, or Custom (paper §5.3). */
+  z.object({ id, kind: z.literal('effect'), position: nodePosition, stylization: z.enum(STYLIZATIONS) }),
 ]);
+export type GraphNodeKind = GraphNode['kind'];
+
+/** An edge from a node's output handle to another's input handle of the same type (graph-handles.ts). */
+export const graphEdgeSchema = z.object({ id, source: id, target: id, sourceHandle: z.enum(HANDLE_TYPES), targetHandle: z.enum(HANDLE_TYPES) });
+export type GraphEdge = z.infer<typeof graphEdgeSchema>;
 export type GraphNode = z.infer<typeof graphNodeSchema>;
 
 export const graphSchema = z.object({
   id,
   name,
   nodes: z.array(graphNodeSchema).max(LIMITS.graphNodes),
-  edges: z.array(z.object({ id, source: id, target: id })).max(LIMITS.graphNodes * 4),
+  edges: z.array(graphEdgeSchema).max(LIMITS.graphNodes * 4),
 });
 export type NodeGraph = z.infer<typeof graphSchema>;
 

@@ -2,7 +2,7 @@
 // the author chose. parseScene puts the defaults back, so compacting loses nothing. The walk reads
 // the zod schemas themselves, so a field added to the schema with a default is compacted for free.
 import type { z } from 'zod';
-import { trackCluster } from '../engine/cluster';
+import { runningCluster } from '../engine/cluster';
 import { clipParamsSchema } from '../engine/registry';
 import { sceneSchema, type SceneDoc } from '../engine/schema';
 
@@ -70,7 +70,10 @@ export function compactScene(doc: SceneDoc): Record<string, unknown> {
   const tracks = out.tracks as { clips: { params?: unknown }[] }[] | undefined;
   (tracks ?? []).forEach((track, index) => {
     const source = doc.tracks[index]!;
-    const schema = clipParamsSchema(source.stylization, trackCluster(doc, source).action);
+    const cluster = runningCluster(doc, source);
+    // An incomplete cluster's clips keep their parameters as they are (restore checks only their shape).
+    if (!cluster) return;
+    const schema = clipParamsSchema(source.stylization, cluster.action);
     for (const clip of track.clips) {
       const params = keep(strip(schema, clip.params ?? {}), clip.params);
       if (typeof params === 'object' && params !== null && Object.keys(params).length === 0) delete clip.params;

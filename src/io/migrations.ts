@@ -1,7 +1,8 @@
 // Document format migrations, as a checked list (after tldraw): a document records its version,
 // and every later format change appends one migration from N to N + 1 plus a fixture of the old
-// format in tests/unit/fixtures. Version 1 is the first format, so the list starts empty.
+// format in tests/unit/fixtures. Version 1 is the first format.
 import { SCENE_VERSION } from '../engine/schema';
+import { addGraphHandles } from './migrate-graph-handles';
 
 export type RawDoc = Record<string, unknown>;
 
@@ -12,7 +13,9 @@ export interface Migration {
   up(doc: RawDoc): RawDoc;
 }
 
-export const MIGRATIONS: readonly Migration[] = [];
+export const MIGRATIONS: readonly Migration[] = [
+  { from: 1, describe: 'typed handles on graph edges; Custom tracks', up: addGraphHandles },
+];
 
 /** Throws when the list cannot take every version from 1 to `current`; run at module load. */
 export function checkMigrations(list: readonly Migration[], current: number): void {

@@ -12,7 +12,6 @@ import { shapePoints } from '../engine/path-shapes';
 import { clipParamsSchema, isStylization, STYLIZATIONS } from '../engine/registry';
 import {
   clipSchema,
-  graphSchema,
   groupSchema,
   LIMITS,
   objectSchema,
@@ -29,6 +28,7 @@ import {
 import { formatIssue, formatPath, describeValue, type JsonPath } from './issue-messages';
 import { migrate, type RawDoc } from './migrations';
 import { repairDuplicateIds } from './repair-ids';
+import { graphShellSchema, restoreGraphEdges, restoreGraphNodes } from './restore-graph';
 
 export const MAX_DOCUMENT_BYTES = 8 * 1024 * 1024;
 
@@ -135,11 +135,12 @@ function parseUnsafe(input: unknown): ParseResult {
   const paths = restoreList(pathSchema, lists.paths, 'paths', 'path', report);
   // A parametric shape's vertices are its parameters' to make, whatever the file says.
   for (const entry of paths) if (entry.item.shape) entry.item.points = shapePoints(entry.item.shape);
-  const graphs = restoreList(graphSchema, lists.graphs, 'graphs', 'graph', report);
+  const graphs = restoreList(graphShellSchema, lists.graphs, 'graphs', 'graph', report).map((e) => ({ ...e, item: restoreGraphNodes(e.item, e.index, (m) => report.warn(m)) }));
   for (const [list, label] of [[objects, 'objects'], [groups, 'groups'], [paths, 'paths'], [graphs, 'graphs']] as const) {
     for (const entry of list as readonly Entry<{ name: string }>[]) entry.item.name = safeName(entry.item.name, `${label}[${entry.index}].name`, report);
   }
   repairDuplicateIds({ objects, groups, paths, graphs }, report);
+  const restoredGraphs = graphs.map((e) => restoreGraphEdges(e.item, e.index, (m) => report.warn(m)));
 
   const doc: SceneDoc = {
     format: SCENE_FORMAT,
@@ -149,7 +150,7 @@ function parseUnsafe(input: unknown): ParseResult {
     objects: objects.map((e) => e.item),
     groups: groups.map((e) => e.item),
     paths: paths.map((e) => e.item),
-    graphs: graphs.map((e) => e.item),
+    graphs: restoredGraphs,
     tracks: [],
   };
   restoreGroupMembers(doc, groups, report);
@@ -282,12 +283,14 @@ function restoreTrack(doc: SceneDoc, raw: unknown, index: number, report: Report
     return null;
   }
   const resolution = resolveTrackCluster(doc, { graphId: rest.graphId, stylization });
-  if (!resolution.ok) {
+  if (!resolution.ok && !resolution.incomplete) {
     report.warn(`${formatPath([...where, 'graphId'])}: ${resolution.problem}; dropped ${label}`);
     return null;
   }
-  const { action } = resolution.cluster;
-  const schema = clipParamsSchema(stylization, action);
+  // An incomplete cluster (a graph mid-edit) runs nothing; its clips keep the parameters they
+  // had, checked only for shape, until a connection completes it and remaps them.
+  const action = resolution.ok ? resolution.cluster.action : null;
+  const schema = action ? clipParamsSchema(stylization, action) : null;
   const pathIds = new Set(doc.paths.map((p) => p.id));
   const clips: Entry<Clip>[] = [];
   rawClips.forEach((rawClip, clipIndex) => {
@@ -316,7 +319,12 @@ function restoreTrack(doc: SceneDoc, raw: unknown, index: number, report: Report
   return { track: { ...rest, stylization, clips: kept }, clipIndex };
 }
 
-function restoreClip(paramsSchema: z.ZodObject, raw: unknown, where: JsonPath, report: Report): Clip | null {
+/** The parameters of a clip whose cluster is incomplete: a few plain values, none nested deeper than a vector. */
+const MAX_LOOSE_PARAMS = 32;
+const looseValue = z.union([z.number(), z.boolean(), z.string().max(LIMITS.nameLength), z.array(z.number()).max(4)]);
+const looseParamsSchema = z.record(z.string().max(64), looseValue).refine((params) => Object.keys(params).length <= MAX_LOOSE_PARAMS, `expected at most ${MAX_LOOSE_PARAMS} parameters`);
+
+function restoreClip(paramsSchema: z.ZodObject | null, raw: unknown, where: JsonPath, report: Report): Clip | null {
   const result = clipSchema.safeParse(raw, { reportInput: true });
   if (!result.success) {
     report.warn(`${problemOf(result.error, where)}; dropped ${labelOf('clip', raw)}`);
@@ -327,12 +335,17 @@ function restoreClip(paramsSchema: z.ZodObject, raw: unknown, where: JsonPath, r
     report.warn(`${formatPath([...where, 'duration'])}: the clip would end at ${clip.start + clip.duration}s, after the ${LIMITS.durationSeconds}s a scene may last; dropped clip "${clip.id}"`);
     return null;
   }
-  const params = restoreParams(paramsSchema, clip.params, [...where, 'params'], report);
+  const params = paramsSchema ? restoreParams(paramsSchema, clip.params, [...where, 'params'], report) : restoreLooseParams(clip.params, [...where, 'params']);
   if (!params.ok) {
     report.warn(`${params.problem}; dropped clip "${clip.id}"`);
     return null;
   }
   return { ...clip, params: params.value };
+}
+
+function restoreLooseParams(params: ClipParams, where: JsonPath): { ok: true; value: ClipParams } | { ok: false; problem: string } {
+  const result = looseParamsSchema.safeParse(params, { reportInput: true });
+  return result.success ? { ok: true, value: result.data } : { ok: false, problem: problemOf(result.error, where) };
 }
 
 const CLAMP_ATTEMPTS = 4;

@@ -1,6 +1,10 @@
-// Document format migrations as a checked list (io/migrations.ts, after tldraw). The real list is
-// empty at version 1, so these tests pass synthetic lists and versions explicitly.
+// Document format migrations as a checked list (io/migrations.ts, after tldraw). The list's
+// mechanics are tested on synthetic lists and versions; the shipped migrations on their fixtures.
+import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
+import { evaluate } from '../../src/engine/evaluate';
+import { serializeScene } from '../../src/io/files';
+import { parseScene } from '../../src/io/restore';
 import { MIGRATIONS, checkMigrations, migrate, type Migration, type RawDoc } from '../../src/io/migrations';
 import { SCENE_VERSION } from '../../src/engine/schema';
 
@@ -91,5 +95,41 @@ describe('migrate', () => {
 
   it('reports a missing migration instead of skipping it', () => {
     expect(migrate({ version: 1 }, [], 2)).toEqual({ ok: false, error: 'version: no migration from version 1' });
+  });
+});
+
+describe('version 1 → 2: typed handles on graph edges (the shipped migration)', () => {
+  const text = readFileSync(new URL('./fixtures/version-1-saved.sway.json', import.meta.url), 'utf8');
+
+  it('gives every edge of the saved version-1 file the handles of its nodes, and makes the Custom-Effect track a Custom track', () => {
+    const result = migrate(JSON.parse(text));
+    if (!result.ok) throw new Error(result.error);
+    const graph = (result.doc.graphs as { edges: Record<string, unknown>[] }[])[0]!;
+    expect(graph.edges.map((e) => [e.source, e.sourceHandle, e.target, e.targetHandle])).toEqual([
+      ['fish-spin-graph-animation', 'progress', 'fish-spin-graph-action', 'progress'],
+      ['fish-spin-graph-action', 'action', 'fish-spin-graph-effect', 'action'],
+    ]);
+    const custom = (result.doc.tracks as Record<string, unknown>[]).filter((t) => t.stylization === 'custom');
+    expect(custom.map((t) => t.id)).toEqual(['fish-spin']);
+  });
+
+  it('round-trips: the migrated file saves and reopens as the same document, evaluating the same at every frame', () => {
+    const first = parseScene(text);
+    if (!first.ok) throw new Error(first.errors.join('\n'));
+    const second = parseScene(serializeScene(first.doc));
+    if (!second.ok) throw new Error(second.errors.join('\n'));
+    expect(second.warnings).toEqual([]);
+    expect(second.doc).toEqual(first.doc);
+    for (let frame = 0; frame <= 120; frame += 7) {
+      const a = evaluate(first.doc, frame / 30).map((p) => [...p.position.toArray(), ...p.quaternion.toArray(), ...p.lattice]);
+      const b = evaluate(second.doc, frame / 30).map((p) => [...p.position.toArray(), ...p.quaternion.toArray(), ...p.lattice]);
+      expect(b).toEqual(a);
+    }
+  });
+
+  it('leaves edges that already name handles, and malformed graphs, for restore to judge', () => {
+    const doc: RawDoc = { version: 1, graphs: [{ id: 'g', nodes: 'oops', edges: [] }, { id: 'h', nodes: [], edges: [{ id: 'e', source: 'a', target: 'b', sourceHandle: 'action', targetHandle: 'action' }] }] };
+    const result = migrate(doc);
+    expect(result.ok && result.doc.graphs).toEqual(doc.graphs);
   });
 });

@@ -6,6 +6,7 @@ import { serializeScene } from '../../src/io/files';
 import { MAX_DOCUMENT_BYTES, parseScene, type ParseResult } from '../../src/io/restore';
 import { evaluate } from '../../src/engine/evaluate';
 import { presetGraph } from '../../src/engine/cluster';
+import { clipInactiveReason } from '../../src/engine/requirements';
 import demoScene from '../../src/io/demo-scene.json';
 import { DEMO_SCENES, type DemoName } from '../../src/io/demo';
 import { linearClip, object, rawScene, track, type Raw } from './helpers/scene';
@@ -72,11 +73,11 @@ describe('inputs that are not a scene at all', () => {
   });
 
   it.each([
-    [0, 'version: expected a whole number from 1 to 1, got 0'],
-    ['1', 'version: expected a whole number from 1 to 1, got "1"'],
-    [1.5, 'version: expected a whole number from 1 to 1, got 1.5'],
-    [undefined, 'version: expected a whole number from 1 to 1, got nothing'],
-    [2, 'version: this document is version 2, made by a newer Sway; this one reads up to version 1'],
+    [0, 'version: expected a whole number from 1 to 2, got 0'],
+    ['1', 'version: expected a whole number from 1 to 2, got "1"'],
+    [1.5, 'version: expected a whole number from 1 to 2, got 1.5'],
+    [undefined, 'version: expected a whole number from 1 to 2, got nothing'],
+    [3, 'version: this document is version 3, made by a newer Sway; this one reads up to version 2'],
   ])('rejects version %j', (version, message) => {
     expect(errorsOf({ ...rawScene(), version })).toEqual([message]);
   });
@@ -142,7 +143,7 @@ describe('an element that cannot be repaired is dropped, with a warning naming i
     expect(warnings).toEqual([expect.stringMatching(/^tracks\[1\]\.stylization: no stylization "wobble" in this version of Sway \(it knows motionPath, .*\); dropped track "w"$/)]);
   });
 
-  it('a graph node naming an unknown Action drops the graph, and the tracks running it', () => {
+  it('a graph node naming an unknown Action is dropped with its edges; the track stays, its cluster incomplete and its clips inactive', () => {
     const raw = withBend((d) => {
       const graph = presetGraph('bend', 'g') as unknown as { nodes: Raw[] };
       graph.nodes[1]!.action = 'explode';
@@ -150,10 +151,32 @@ describe('an element that cannot be repaired is dropped, with a warning naming i
       d.tracks[0]!.graphId = 'g';
     });
     const { doc, warnings } = accepted(raw);
-    expect(doc.graphs).toEqual([]);
-    expect(doc.tracks).toEqual([]);
-    expect(warnings[0]).toMatch(/^graphs\[0\]\.nodes\[1\]\.action: expected .*"bend".*, got "explode"; dropped graph "g"$/);
-    expect(warnings[1]).toBe('tracks[0].graphId: no graph "g" in this scene; dropped track "t"');
+    expect(doc.graphs[0]!.nodes.map((n) => n.kind)).toEqual(['animation', 'effect']);
+    expect(doc.graphs[0]!.edges).toEqual([]);
+    expect(warnings[0]).toMatch(/^graphs\[0\]\.nodes\[1\]\.action: expected .*"bend".*, got "explode"; dropped node "g-action"$/);
+    expect(warnings.slice(1)).toEqual([
+      'graphs[0].edges[0]: it connects a node that is not in this graph; dropped edge "g-e1"',
+      'graphs[0].edges[1]: it connects a node that is not in this graph; dropped edge "g-e2"',
+    ]);
+    expect(doc.tracks[0]!.clips[0]!.params).toEqual({ bendFactor: 1 });
+    expect(clipInactiveReason(doc, doc.tracks[0]!, doc.tracks[0]!.clips[0]!)).toBe("Its node graph's cluster is incomplete: no Action node is connected to the Effect node.");
+  });
+
+  it('drops an edge between handles of different types, or a second edge into one input', () => {
+    const raw = withBend((d) => {
+      const graph = presetGraph('bend', 'g') as unknown as { nodes: Raw[]; edges: Raw[] };
+      graph.nodes.push({ id: 'spare', kind: 'action', position: { x: 0, y: 0 }, action: 'rotate' });
+      graph.edges.push({ id: 'typed', source: 'g-animation', target: 'g-effect', sourceHandle: 'progress', targetHandle: 'action' });
+      graph.edges.push({ id: 'second', source: 'spare', target: 'g-effect', sourceHandle: 'action', targetHandle: 'action' });
+      d.graphs = [graph];
+      d.tracks[0]!.graphId = 'g';
+    });
+    const { doc, warnings } = accepted(raw);
+    expect(warnings).toEqual([
+      'graphs[0].edges[2]: a progress output connects only to a progress input; dropped edge "typed"',
+      'graphs[0].edges[3]: that input is already connected; dropped edge "second"',
+    ]);
+    expect(doc.graphs[0]!.edges.map((e) => e.id)).toEqual(['g-e1', 'g-e2']);
   });
 
   it('bad settings and name fall back to the defaults', () => {
@@ -290,12 +313,14 @@ describe('references and timing', () => {
     expect(accepted(touching).doc.tracks[0]!.clips.map((c) => c.id)).toEqual(['x', 'y']);
   });
 
-  it('drops a track whose graph is missing or does not resolve', () => {
+  it('drops a track whose graph is missing or runs another stylization, and keeps one whose cluster is incomplete', () => {
     expect(dropped(withBend((d) => { d.tracks[0]!.graphId = 'nope'; })).warnings).toEqual(['tracks[0].graphId: no graph "nope" in this scene; dropped track "t"']);
     const wrongKind = withBend((d) => { d.graphs = [presetGraph('scale', 'g')]; d.tracks[0]!.graphId = 'g'; });
     expect(dropped(wrongKind).warnings).toEqual(['tracks[0].graphId: graph "g" runs scale, but the track is bend; dropped track "t"']);
     const unwired = withBend((d) => { d.graphs = [{ ...presetGraph('bend', 'g'), edges: [] }]; d.tracks[0]!.graphId = 'g'; });
-    expect(dropped(unwired).warnings).toEqual(['tracks[0].graphId: graph "g": no Action node is connected to the Effect node; dropped track "t"']);
+    const incomplete = accepted(unwired);
+    expect(incomplete.warnings).toEqual([]);
+    expect(incomplete.doc.tracks[0]!.clips.map((c) => c.id)).toEqual(['c']);
     const wired = withBend((d) => { d.graphs = [presetGraph('bend', 'g')]; d.tracks[0]!.graphId = 'g'; });
     expect(accepted(wired).doc.tracks[0]!.graphId).toBe('g');
   });
@@ -336,7 +361,12 @@ describe('a saved version-1 file (tests/unit/fixtures/version-1-saved.sway.json)
     const text = readFileSync(new URL('./fixtures/version-1-saved.sway.json', import.meta.url), 'utf8');
     const { doc, warnings } = accepted(text);
     expect(warnings).toEqual([]);
-    expect(doc).toMatchObject(JSON.parse(text));
+    // Migrated to version 2: the edges name their handles, and the track running a Custom Effect node is a Custom track.
+    const saved = JSON.parse(text);
+    saved.version = 2;
+    saved.tracks.find((t: Raw) => t.graphId === 'fish-spin-graph').stylization = 'custom';
+    expect(doc).toMatchObject(saved);
+    expect(doc.graphs[0]!.edges.map((e) => [e.sourceHandle, e.targetHandle])).toEqual([['progress', 'progress'], ['action', 'action']]);
     expect(doc.tracks.find((t) => t.stylization === 'scale')!.clips[0]!.params.preserveVolume).toBe('off');
     expect(doc.objects.every((o) => o.hidden === false)).toBe(true); // `hidden` came later, with a default
   });
@@ -520,6 +550,6 @@ describe('hostile and huge documents', () => {
   });
 
   it('names an infinite version for what it is', () => {
-    expect(errorsOf('{"format": "sway-scene", "version": 1e999, "objects": []}')).toEqual(['version: expected a whole number from 1 to 1, got Infinity']);
+    expect(errorsOf('{"format": "sway-scene", "version": 1e999, "objects": []}')).toEqual(['version: expected a whole number from 1 to 2, got Infinity']);
   });
 });

@@ -11,6 +11,7 @@ import { scaleAction } from './actions/scale';
 import { anticipationEffect } from './effects/anticipation';
 import { arcEffect } from './effects/arc';
 import { bendEffect } from './effects/bend';
+import { customEffect } from './effects/custom';
 import { followThroughEffect } from './effects/follow-through';
 import { motionPathEffect } from './effects/motion-path';
 import { rotateEffect } from './effects/rotate';
@@ -37,6 +38,8 @@ export const EFFECTS = {
   followThrough: followThroughEffect,
   arc: arcEffect,
   anticipation: anticipationEffect,
+  // paper §5.3: the Effect node's Custom type; not in the library's presets (PRESETS leaves it out).
+  custom: customEffect,
 } as const;
 
 export type ActionType = keyof typeof ACTIONS;
@@ -60,6 +63,21 @@ for (const [key, module] of Object.entries(EFFECTS) as [string, EffectModule][])
 
 export const isActionType = (value: unknown): value is ActionType => typeof value === 'string' && Object.hasOwn(ACTIONS, value);
 export const isStylization = (value: unknown): value is Stylization => typeof value === 'string' && Object.hasOwn(EFFECTS, value);
+
+/**
+ * Whether a clip of `effect` running `action` does nothing without a motion path clip of its
+ * target over it: its Effect says so, or it runs an Action that a preset needing a path drives
+ * (a custom cluster on the Arc Deformation node needs one as arc does).
+ */
+export function needsMotionPath(effect: Stylization, action: ActionType): boolean {
+  return effectModule(effect).needsMotionPath === true || Object.values(EFFECTS).some((e: EffectModule) => e.action === action && e.needsMotionPath === true);
+}
+
+/** Whether the Effect's curve rule builds on the Animation node's points (else the node's curve is not used). */
+export function usesNodeCurve(effect: Stylization): boolean {
+  const module = effectModule(effect);
+  return module.custom === true || module.curveFromNode === true;
+}
 
 export function actionModule(type: ActionType): ActionModule {
   return ACTIONS[type] as unknown as ActionModule;

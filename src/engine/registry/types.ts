@@ -180,6 +180,10 @@ export interface EffectModule<Schema extends z.ZodObject = z.ZodObject> {
   readonly help?: string;
   /** Its clips do nothing without a motion path clip of the same target over them (arc, staging). */
   readonly needsMotionPath?: boolean;
+  /** paper §5.3: the Custom Stylization Type (its curve is the node's as drawn; not a library preset). */
+  readonly custom?: boolean;
+  /** Whether `curve` builds on the Animation node's points (Easing on the ends); the graph edits them only then. */
+  readonly curveFromNode?: boolean;
 }
 
 /**

@@ -8,5 +8,5 @@ import { defineEffect, type CurveInput } from '../types';
 export const easedCurve = ({ points, clip }: CurveInput) => easedCurvePoints(points, clip.easing);
 
 export function basicEffect(type: string, label: string, description: string, icon: string, color: string) {
-  return defineEffect({ type, label, description, icon, color, action: type, params: z.object({}), fields: [], curve: easedCurve });
+  return defineEffect({ type, label, description, icon, color, action: type, params: z.object({}), fields: [], curve: easedCurve, curveFromNode: true });
 }
