@@ -4,7 +4,7 @@
 import { presetGraph, trackCluster } from '../engine/cluster';
 import { DEFAULT_CURVE } from '../engine/curve';
 import { clipParamsSchema, defaultClipParams, effectModule, type ActionType } from '../engine/registry';
-import type { ClipParams, NodeGraph, SceneDoc, Track } from '../engine/schema';
+import type { ClipParams, NodeGraph, SceneDoc, Stylization, Track } from '../engine/schema';
 import { freshId } from './edits';
 
 /** Whether `graph` is the preset's own cluster but for its Action: three nodes, the default curve, the track's Effect. */
@@ -18,11 +18,12 @@ function isPresetGraph(graph: NodeGraph, track: Track): boolean {
   );
 }
 
-function paramsFor(track: Track, action: ActionType, old: ClipParams): ClipParams {
-  const schema = clipParamsSchema(track.stylization, action);
+/** A clip's parameters for a cluster of `stylization` running `action`: what still fits is kept, the rest are defaults. */
+export function paramsFor(stylization: Stylization, action: ActionType, old: ClipParams): ClipParams {
+  const schema = clipParamsSchema(stylization, action);
   const kept = Object.fromEntries(Object.entries(old).filter(([key, value]) => (schema.shape as Record<string, { safeParse(v: unknown): { success: boolean } }>)[key]?.safeParse(value).success));
-  const result = schema.safeParse({ ...defaultClipParams(track.stylization, action), ...kept });
-  return result.success ? (result.data as ClipParams) : defaultClipParams(track.stylization, action);
+  const result = schema.safeParse({ ...defaultClipParams(stylization, action), ...kept });
+  return result.success ? (result.data as ClipParams) : defaultClipParams(stylization, action);
 }
 
 export function setTrackAction(doc: SceneDoc, trackId: string, action: ActionType): SceneDoc {
@@ -51,6 +52,6 @@ export function setTrackAction(doc: SceneDoc, trackId: string, action: ActionTyp
     graphId = id;
   }
   const tracks = [...doc.tracks];
-  tracks[index] = { ...track, graphId, clips: track.clips.map((clip) => ({ ...clip, params: paramsFor(track, action, clip.params) })) };
+  tracks[index] = { ...track, graphId, clips: track.clips.map((clip) => ({ ...clip, params: paramsFor(track.stylization, action, clip.params) })) };
   return { ...doc, graphs, tracks };
 }

@@ -114,6 +114,8 @@ export interface AddClipArgs {
   duration?: number;
   /** A track the clip should go on when it has room (the track it was dropped on). */
   trackId?: string;
+  /** A node graph to run the clip through (a custom stylization of the library, §5.3); it lands on a track running it. */
+  graphId?: string;
 }
 
 /**
@@ -126,9 +128,11 @@ export function addClip(doc: SceneDoc, args: AddClipArgs): { doc: SceneDoc; clip
   const duration = args.duration ?? 1;
   let next = doc;
   // Dropped on a track: that track's cluster decides the Action, and so the parameters.
-  const dropTrack = doc.tracks.find((t) => t.id === args.trackId && sameTarget(t.target, args.target) && t.stylization === args.stylization);
-  const graphId = dropTrack?.graphId ?? null;
-  const action = dropTrack ? trackCluster(doc, dropTrack).action : (effectModule(args.stylization).action as ActionType);
+  const dropTrack = doc.tracks.find(
+    (t) => t.id === args.trackId && sameTarget(t.target, args.target) && t.stylization === args.stylization && (args.graphId === undefined || t.graphId === args.graphId),
+  );
+  const graphId = args.graphId ?? dropTrack?.graphId ?? null;
+  const action = dropTrack || graphId !== null ? trackCluster(doc, dropTrack ?? { id: '', target: args.target, stylization: args.stylization, graphId, muted: false, clips: [] }).action : (effectModule(args.stylization).action as ActionType);
   const defaults = defaultClipParams(args.stylization, action);
   let params: ClipParams = defaults;
   if (action === 'motionPath') {
