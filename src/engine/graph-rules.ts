@@ -8,8 +8,8 @@ import type { GraphEdge, NodeGraph } from './schema';
 export interface Connection {
   source: string;
   target: string;
-  sourceHandle: string | null | undefined;
-  targetHandle: string | null | undefined;
+  sourceHandle?: string | null;
+  targetHandle?: string | null;
 }
 
 const KIND_NAMES = { animation: 'an Animation node', action: 'an Action node', effect: 'the Effect node' } as const;

@@ -24,7 +24,7 @@ export function trackGraph(doc: SceneDoc, track: Track): NodeGraph {
 }
 
 /** The tracks running `graphId`. */
-export function graphUsers(doc: SceneDoc, graphId: string | null): Track[] {
+export function graphUsers(doc: Pick<SceneDoc, 'tracks'>, graphId: string | null): Track[] {
   return graphId === null ? [] : doc.tracks.filter((t) => t.graphId === graphId);
 }
 

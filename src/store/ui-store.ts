@@ -28,6 +28,13 @@ export interface UiState {
   /** Selected objects (several, for grouping); the first is the one the inspector shows. */
   selectedObjectIds: string[];
   selectedClipIds: string[];
+  /** The track whose cluster was selected in the node graph (its clips are selected with it); null after any other selection. */
+  selectedTrackId: string | null;
+  /** Whether the node graph panel is open beside the timeline. */
+  showGraph: boolean;
+  setShowGraph(show: boolean): void;
+  /** Selects a track: its clips, and its cluster in the node graph. */
+  selectTrack(trackId: string, clipIds: string[]): void;
   /** Timeline zoom, pixels per second. */
   zoom: number;
   /** Where the timeline scrolls to after the last zoom; consumed by the timeline once laid out. */
@@ -68,6 +75,14 @@ const toggledToFront = (list: string[], id: string) => (list.includes(id) ? list
 export const useUi = create<UiState>()((set, get) => ({
   selectedObjectIds: [],
   selectedClipIds: [],
+  selectedTrackId: null,
+  showGraph: false,
+  setShowGraph(showGraph) {
+    set({ showGraph });
+  },
+  selectTrack(selectedTrackId, clipIds) {
+    set({ selectedTrackId, selectedClipIds: clipIds });
+  },
   zoom: 120,
   zoomAnchor: null,
   showShortcuts: false,
@@ -94,13 +109,13 @@ export const useUi = create<UiState>()((set, get) => ({
     set({ workingPlane });
   },
   selectObject(id, additive = false) {
-    if (id === null) set({ selectedObjectIds: [], selectedClipIds: [], selectedVertex: null });
+    if (id === null) set({ selectedObjectIds: [], selectedClipIds: [], selectedVertex: null, selectedTrackId: null });
     else if (additive) set({ selectedObjectIds: toggled(get().selectedObjectIds, id) });
-    else set({ selectedObjectIds: [id], selectedClipIds: [] });
+    else set({ selectedObjectIds: [id], selectedClipIds: [], selectedTrackId: null });
   },
   selectClips(ids, additive = false) {
-    if (!additive) set({ selectedClipIds: ids });
-    else set({ selectedClipIds: ids.reduce(toggledToFront, get().selectedClipIds) });
+    if (!additive) set({ selectedClipIds: ids, selectedTrackId: null });
+    else set({ selectedClipIds: ids.reduce(toggledToFront, get().selectedClipIds), selectedTrackId: null });
   },
   activateClip(id) {
     const { selectedClipIds } = get();

@@ -10,11 +10,14 @@ import { useSessionKeys } from './session/useSessionKeys';
 import { Inspector } from './inspector/Inspector';
 import { LibraryPanel } from './library/LibraryPanel';
 import { Timeline } from './timeline/Timeline';
+import { GraphPanel } from './graph/GraphPanel';
+import { useUi } from '../store/ui-store';
 import { watchSceneEnd } from './timeline/scene-end';
 import { Viewport } from './viewport/Viewport';
 
 export function App() {
   useSessionKeys();
+  const showGraph = useUi((state) => state.showGraph);
   useEffect(() => {
     const onKey = (event: KeyboardEvent) => {
       if (!(event.ctrlKey || event.metaKey) || (event.target as HTMLElement | null)?.closest('input[type="text"], textarea')) return;
@@ -56,7 +59,10 @@ export function App() {
           <Inspector />
         </div>
       </main>
-      <Timeline />
+      <div className={`bottom-pane${showGraph ? ' with-graph' : ''}`}>
+        <Timeline />
+        {showGraph && <GraphPanel />}
+      </div>
       <LoadReport />
       <ToastView />
       <TabConflict />

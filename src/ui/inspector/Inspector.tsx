@@ -4,12 +4,12 @@
 // selection changes only, never on playhead moves.
 import type { SceneDoc } from '../../engine/schema';
 import { targetName } from '../timeline/rows';
-import { presetInfo } from '../../engine/presets';
+import { trackLabel } from '../timeline/track-label';
 import type { ClipLocation } from '../../store/edits';
 import { clipsOfActiveKind, isMixed } from '../../store/multi-clip-edits';
 import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';
-import { trackCluster } from '../../engine/cluster';
+import { runningCluster, trackCluster } from '../../engine/cluster';
 import { clipCurve } from '../../engine/evaluate';
 import { clipInactiveReason } from '../../engine/requirements';
 import { applyTiming } from './clip-edits';
@@ -23,10 +23,11 @@ import { StylizationSection } from './StylizationSection';
 function ClipInspector({ doc, locations, selectedCount }: { doc: SceneDoc; locations: ClipLocation[]; selectedCount: number }) {
   const { track, clip } = locations[0]!;
   const cluster = trackCluster(doc, track);
+  const running = runningCluster(doc, track) !== null;
   const inactive = clipInactiveReason(doc, track, clip);
   const clips = locations.map((l) => l.clip);
   const ids = clips.map((c) => c.id);
-  const label = presetInfo(track.stylization).label;
+  const label = trackLabel(doc, track);
   const owners = [...new Set(locations.map((l) => targetName(doc, l.track.target)))];
   const others = selectedCount - locations.length;
   return (
@@ -57,8 +58,14 @@ function ClipInspector({ doc, locations, selectedCount }: { doc: SceneDoc; locat
           onCommit={(duration) => applyTiming(ids, { duration })}
         />
       </Section>
-      <StylizationSection track={track} cluster={cluster} clips={clips} paths={doc.paths} />
-      {cluster.action === 'motionPath' && <PathSection clip={clip} paths={doc.paths} />}
+      {running ? (
+        <>
+          <StylizationSection track={track} cluster={cluster} clips={clips} paths={doc.paths} />
+          {cluster.action === 'motionPath' && <PathSection clip={clip} paths={doc.paths} />}
+        </>
+      ) : (
+        <p className="hint">Connect an Action node and an Animation node to its Effect node in the node graph to edit its parameters.</p>
+      )}
     </>
   );
 }

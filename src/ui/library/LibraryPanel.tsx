@@ -1,9 +1,9 @@
 // The preset library (paper §4.2): drag a preset onto an object's row, or onto a free time range
 // of one of its tracks, to add a clip there. Clicking a preset adds it to the selected object at
 // the playhead. Plain pointer events: the card follows the pointer and the row under it lights up.
-import { useRef, type PointerEvent } from 'react';
-import { PRESETS, type PresetInfo } from '../../engine/presets';
-import type { Stylization } from '../../engine/schema';
+import { useMemo, useRef, type PointerEvent } from 'react';
+import { PRESETS } from '../../engine/presets';
+import { myStylizations, type LibraryEntry } from './my-stylizations';
 import { addClip, type Target } from '../../store/edits';
 import { usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
@@ -37,7 +37,7 @@ function dropAt(x: number, y: number, snapping: boolean): Drop | null {
   return { target, trackId: row.dataset.trackId, start, row };
 }
 
-function PresetCard({ preset }: { preset: PresetInfo }) {
+function PresetCard({ preset }: { preset: LibraryEntry }) {
   const ghost = useRef<HTMLDivElement>(null);
   const drag = useRef<{ x: number; y: number; moved: boolean; over: HTMLElement | null } | null>(null);
 
@@ -81,12 +81,12 @@ function PresetCard({ preset }: { preset: PresetInfo }) {
     highlight(null);
     drag.current = null;
     if (ghost.current) ghost.current.style.display = 'none';
-    if (!state.moved) return addToSelection(preset.stylization);
+    if (!state.moved) return addToSelection(preset);
     const drop = dropAt(event.clientX, event.clientY, !event.altKey);
     if (!drop) return;
     let clipId: string | null = null;
     useScene.getState().apply((doc) => {
-      const result = addClip(doc, { target: drop.target, stylization: preset.stylization, start: drop.start, duration: NEW_CLIP_SECONDS, trackId: drop.trackId });
+      const result = addClip(doc, { target: drop.target, stylization: preset.stylization, start: drop.start, duration: NEW_CLIP_SECONDS, trackId: drop.trackId, graphId: preset.graphId });
       clipId = result.clipId;
       return result.doc;
     }, `add ${preset.label} clip`);
@@ -121,14 +121,17 @@ function PresetCard({ preset }: { preset: PresetInfo }) {
   );
 }
 
-function addToSelection(stylization: Stylization): void {
+function addToSelection(preset: LibraryEntry): void {
   const objectId = useUi.getState().selectedObjectIds[0];
   const row = timelineRows(useScene.getState().doc).find((r) => r.target.kind === 'object' && r.id === objectId);
-  if (row) addPresetAtPlayhead(row, stylization);
+  if (row) addPresetAtPlayhead(row, preset.stylization, preset.graphId ? { id: preset.graphId, name: preset.label } : undefined);
   else useUi.getState().setStatus('Drag a preset onto a row of the timeline, or select an object first.');
 }
 
 export function LibraryPanel() {
+  const graphs = useScene((state) => state.doc.graphs);
+  const tracks = useScene((state) => state.doc.tracks);
+  const mine = useMemo(() => myStylizations({ graphs, tracks }), [graphs, tracks]);
   return (
     <aside className="library" aria-label="Preset library">
       <h2>Library</h2>
@@ -137,6 +140,16 @@ export function LibraryPanel() {
           <PresetCard key={preset.stylization} preset={preset} />
         ))}
       </ul>
+      <h2 className="library-mine">My stylizations</h2>
+      {mine.length ? (
+        <ul aria-label="My stylizations">
+          {mine.map((entry) => (
+            <PresetCard key={entry.graphId} preset={entry} />
+          ))}
+        </ul>
+      ) : (
+        <p className="hint">None yet. In the node graph, set a cluster’s Effect to Custom, draw its curve and name it: it appears here.</p>
+      )}
       <p className="hint">Drag a preset onto a row of the timeline, or click it to add it to the selected object.</p>
     </aside>
   );

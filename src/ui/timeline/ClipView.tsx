@@ -12,6 +12,8 @@ import { snapCandidates, snapSpan, snapTime } from '../../store/snap';
 import { useUi } from '../../store/ui-store';
 import { SNAP_PX, TRIM_HANDLE_PX } from './geometry';
 import { fitTimeline } from './zoom';
+import { clipCurveLine } from './clip-curve-line';
+import { trackLabel } from './track-label';
 
 type Mode = 'move' | 'trim-start' | 'trim-end';
 
@@ -32,9 +34,10 @@ interface DragState {
   moved: boolean;
 }
 
-export function clipLabel(track: Track, clip: Clip): string {
+/** `name`: the track's name when it is not its preset's (a custom stylization's, paper §5.3). */
+export function clipLabel(track: Track, clip: Clip, name?: string): string {
   const effect = effectModule(track.stylization);
-  return `${effect.clipName?.(clip.params) ?? effect.label} ${clip.direction === 'forward' ? '»' : '«'}`;
+  return `${effect.clipName?.(clip.params) ?? name ?? effect.label} ${clip.direction === 'forward' ? '»' : '«'}`;
 }
 
 const OVERLAP_MESSAGE = 'Clips in one track can’t overlap: the drop was refused.';
@@ -110,7 +113,9 @@ export const ClipView = memo(function ClipView({ track, clip, zoom, selected }: 
     if (event.key === 'Escape' && drag.current) finish(false);
   };
 
-  const label = clipLabel(track, clip);
+  const name = useScene((state) => trackLabel(state.doc, track));
+  const label = clipLabel(track, clip, name);
+  const curveLine = useScene((state) => clipCurveLine(state.doc, track, clip));
   // A clip that cannot act (an arc with no motion path under it) is drawn faded, and says why.
   const inactive = useScene((state) => clipInactiveReason(state.doc, track, clip));
   const width = Math.max(2, clip.duration * zoom);
@@ -133,6 +138,9 @@ export const ClipView = memo(function ClipView({ track, clip, zoom, selected }: 
         onLostPointerCapture={() => finish(true)}
         onKeyDown={onKeyDown}
       >
+        <svg className="clip-curve" viewBox="0 -0.1 100 1.2" preserveAspectRatio="none" aria-hidden="true">
+          <path d={curveLine} data-testid="clip-curve-line" vectorEffect="non-scaling-stroke" />
+        </svg>
         <span className="clip-label">{label}</span>
       </div>
       {refused && (

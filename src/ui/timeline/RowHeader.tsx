@@ -11,13 +11,13 @@ import { PresetIcon } from '../library/PresetIcon';
 import type { TimelineRow } from './rows';
 
 /** Adds a preset clip to a row at the playhead, for people who do not drag. */
-export function addPresetAtPlayhead(row: TimelineRow, stylization: Stylization): void {
+export function addPresetAtPlayhead(row: TimelineRow, stylization: Stylization, graph?: { id: string; name: string }): void {
   let clipId: string | null = null;
   useScene.getState().apply((doc) => {
-    const result = addClip(doc, { target: row.target, stylization, start: usePlayback.getState().time });
+    const result = addClip(doc, { target: row.target, stylization, start: usePlayback.getState().time, graphId: graph?.id });
     clipId = result.clipId;
     return result.doc;
-  }, `add ${presetInfo(stylization).label} clip`);
+  }, `add ${graph?.name ?? presetInfo(stylization).label} clip`);
   if (clipId) useUi.getState().selectClips([clipId]);
 }
 

@@ -35,6 +35,7 @@ export function TimelineToolbar() {
   const canGroup = useUi((state) => state.selectedObjectIds.length > 1);
   const canPaste = useUi((state) => state.clipboard.length > 0);
   const status = useUi((state) => state.status);
+  const showGraph = useUi((state) => state.showGraph);
   return (
     <div className="tl-toolbar" role="toolbar" aria-label="Timeline">
       <button type="button" onClick={jumpToStart} aria-label="Jump to start" title="Jump to start (Home)">|◂</button>
@@ -68,6 +69,9 @@ export function TimelineToolbar() {
         />
       </label>
       <button type="button" onClick={fitScene} title="Fit the scene in the timeline (F)">Fit</button>
+      <button type="button" aria-pressed={showGraph} onClick={() => useUi.getState().setShowGraph(!showGraph)} title="Show the node graph of the selected object beside the timeline">
+        Node graph
+      </button>
       <button type="button" aria-label="Keyboard shortcuts" title="Keyboard shortcuts (?)" onClick={() => useUi.getState().setShowShortcuts(true)}>?</button>
     </div>
   );

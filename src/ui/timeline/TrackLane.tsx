@@ -1,8 +1,9 @@
 import { memo } from 'react';
-import { presetInfo } from '../../engine/presets';
 import type { Track } from '../../engine/schema';
 import { deleteTrack, setTrackMuted } from '../../store/scene-edits';
 import { useScene } from '../../store/scene-store';
+import { useUi } from '../../store/ui-store';
+import { trackLabel } from './track-label';
 import { ClipView } from './ClipView';
 import type { TimelineRow } from './rows';
 
@@ -15,9 +16,10 @@ interface Props {
 
 /** One track: its header (stylization, mute, remove) and its lane of clips. */
 export const TrackLane = memo(function TrackLane({ row, track, zoom, selectedClipIds }: Props) {
-  const label = presetInfo(track.stylization).label;
+  const label = useScene((state) => trackLabel(state.doc, track));
+  const selected = useUi((state) => state.selectedTrackId === track.id);
   return (
-    <div className={`tl-row track-row${track.muted ? ' muted' : ''}`} data-drop-row={row.id} data-target-kind={row.target.kind} data-track-id={track.id}>
+    <div className={`tl-row track-row${track.muted ? ' muted' : ''}${selected ? ' selected-track' : ''}`} data-drop-row={row.id} data-target-kind={row.target.kind} data-track-id={track.id}>
       <div className="tl-header track-header">
         <span className="track-name">{label}</span>
         <button

@@ -1,0 +1,164 @@
+// paper §5.1.1: the Animation node's curve editor. Drag a point or a tangent handle; double-click
+// the plot to add a point on the curve, double-click an interior point to remove it. A preset's
+// end points stay at (0, 0) and (1, 1) and their tangents follow the clip's Easing (drawn, not
+// dragged); a custom curve's are free in value. A drag previews live and is one undo step.
+import { memo, useMemo, useRef, type PointerEvent } from 'react';
+import { evaluateCurve, packCurve } from '../../engine/curve';
+import type { CurvePoint } from '../../engine/schema';
+import { addCurvePoint, moveCurvePoint, removeCurvePoint, setCurveTangent, type CurveRules } from '../../store/curve-edits';
+import { setAnimationCurve } from '../../store/graph-edits';
+import { useScene } from '../../store/scene-store';
+
+const WIDTH = 190;
+const HEIGHT = 116;
+const PAD = { left: 10, right: 10, top: 10, bottom: 10 };
+const INNER_W = WIDTH - PAD.left - PAD.right;
+const INNER_H = HEIGHT - PAD.top - PAD.bottom;
+const SAMPLES = 64;
+const HANDLE_PX = 24;
+
+interface Range {
+  low: number;
+  high: number;
+}
+
+function rangeOf(points: readonly CurvePoint[]): Range {
+  const packed = packCurve(points);
+  let low = 0;
+  let high = 1;
+  for (let i = 0; i <= SAMPLES; i++) {
+    const v = evaluateCurve(packed, i / SAMPLES);
+    low = Math.min(low, v);
+    high = Math.max(high, v);
+  }
+  const pad = (high - low) * 0.08;
+  return { low: low - pad, high: high + pad };
+}
+
+const sx = (t: number) => PAD.left + t * INNER_W;
+const sy = (v: number, r: Range) => PAD.top + ((r.high - v) / (r.high - r.low)) * INNER_H;
+
+/** A tangent handle's end, HANDLE_PX from its point along the slope as drawn. */
+function handleEnd(p: CurvePoint, slope: number, side: 1 | -1, r: Range): [number, number] {
+  const dx = INNER_W;
+  const dy = (-slope * INNER_H) / (r.high - r.low);
+  const length = Math.hypot(dx, dy);
+  return [sx(p.time) + (side * HANDLE_PX * dx) / length, sy(p.value, r) + (side * HANDLE_PX * dy) / length];
+}
+
+type Grab = { kind: 'point'; index: number } | { kind: 'tangent'; index: number; side: 'in' | 'out' };
+
+interface Props {
+  trackId: string;
+  nodeId: string;
+  points: readonly CurvePoint[];
+  shown: readonly CurvePoint[];
+  editable: boolean;
+  rules: CurveRules;
+}
+
+export const CurveEditor = memo(function CurveEditor({ trackId, nodeId, points, shown, editable, rules }: Props) {
+  const svg = useRef<SVGSVGElement>(null);
+  const drag = useRef<{ grab: Grab; range: Range; base: readonly CurvePoint[] } | null>(null);
+  const range = useMemo(() => rangeOf(shown), [shown]);
+  const d = useMemo(() => {
+    const packed = packCurve(shown);
+    let path = '';
+    for (let i = 0; i <= SAMPLES; i++) path += `${i === 0 ? 'M' : 'L'}${sx(i / SAMPLES).toFixed(2)} ${sy(evaluateCurve(packed, i / SAMPLES), range).toFixed(2)}`;
+    return path;
+  }, [shown, range]);
+
+  /** The pointer in the plot's data coordinates (time, value), under the flow's zoom. */
+  const dataAt = (event: PointerEvent | React.MouseEvent, r: Range): [number, number] => {
+    const rect = svg.current!.getBoundingClientRect();
+    const x = ((event.clientX - rect.left) * WIDTH) / rect.width;
+    const y = ((event.clientY - rect.top) * HEIGHT) / rect.height;
+    return [(x - PAD.left) / INNER_W, r.high - ((y - PAD.top) / INNER_H) * (r.high - r.low)];
+  };
+  const commit = (next: CurvePoint[]) => useScene.getState().preview((doc) => setAnimationCurve(doc, trackId, nodeId, next));
+
+  const onGrab = (grab: Grab) => (event: PointerEvent<SVGElement>) => {
+    if (!editable || event.button !== 0) return;
+    event.stopPropagation();
+    svg.current!.setPointerCapture(event.pointerId);
+    drag.current = { grab, range, base: points };
+    useScene.getState().beginGesture(grab.kind === 'point' ? 'move curve point' : 'change curve tangent');
+  };
+  const onPointerMove = (event: PointerEvent<SVGSVGElement>) => {
+    const state = drag.current;
+    if (!state) return;
+    const [t, v] = dataAt(event, state.range);
+    const { grab, base } = state;
+    if (grab.kind === 'point') return commit(moveCurvePoint(base, grab.index, t, v, rules));
+    const p = base[grab.index]!;
+    const dt = grab.side === 'out' ? Math.max(1e-3, t - p.time) : Math.min(-1e-3, t - p.time);
+    commit(setCurveTangent(base, grab.index, grab.side, (v - p.value) / dt, event.altKey));
+  };
+  const onPointerUp = () => {
+    if (!drag.current) return;
+    drag.current = null;
+    useScene.getState().commitGesture();
+  };
+  const onDoubleClick = (event: React.MouseEvent<SVGSVGElement>) => {
+    if (!editable) return;
+    event.stopPropagation();
+    const [t] = dataAt(event, range);
+    const { points: next, index } = addCurvePoint(points, t);
+    if (index >= 0) useScene.getState().apply((doc) => setAnimationCurve(doc, trackId, nodeId, next), 'add curve point');
+  };
+  const removePoint = (index: number) => (event: React.MouseEvent) => {
+    event.stopPropagation();
+    if (editable && index > 0 && index < points.length - 1) useScene.getState().apply((doc) => setAnimationCurve(doc, trackId, nodeId, removeCurvePoint(points, index)), 'remove curve point');
+  };
+
+  const last = shown.length - 1;
+  return (
+    <svg
+      ref={svg}
+      className={`curve-editor nodrag nopan${editable ? ' editable' : ''}`}
+      width={WIDTH}
+      height={HEIGHT}
+      viewBox={`0 0 ${WIDTH} ${HEIGHT}`}
+      role="img"
+      aria-label="Animation curve editor"
+      onPointerMove={onPointerMove}
+      onPointerUp={onPointerUp}
+      onPointerCancel={onPointerUp}
+      onDoubleClick={onDoubleClick}
+    >
+      <rect className="curve-frame" x={PAD.left} y={PAD.top} width={INNER_W} height={INNER_H} />
+      <line className="curve-grid" x1={PAD.left} x2={PAD.left + INNER_W} y1={sy(0, range)} y2={sy(0, range)} />
+      <line className="curve-grid" x1={PAD.left} x2={PAD.left + INNER_W} y1={sy(1, range)} y2={sy(1, range)} />
+      <path className="curve-line" d={d} data-testid="node-curve-path" />
+      {editable &&
+        shown.map((p, i) => {
+          const held = rules.holdEnds && (i === 0 || i === last);
+          const sides: ('in' | 'out')[] = held ? [] : i === 0 ? ['out'] : i === last ? ['in'] : ['in', 'out'];
+          return (
+            <g key={i}>
+              {sides.map((side) => {
+                const [x, y] = handleEnd(p, side === 'in' ? p.inTangent : p.outTangent, side === 'in' ? -1 : 1, range);
+                return (
+                  <g key={side}>
+                    <line className="tangent-line" x1={sx(p.time)} y1={sy(p.value, range)} x2={x} y2={y} />
+                    <circle className="tangent-handle" cx={x} cy={y} r={4} data-tangent={`${i}-${side}`} onPointerDown={onGrab({ kind: 'tangent', index: i, side })} />
+                  </g>
+                );
+              })}
+              <circle
+                className={`curve-point${held ? ' held' : ''}`}
+                cx={sx(p.time)}
+                cy={sy(p.value, range)}
+                r={5}
+                data-point={i}
+                onPointerDown={held ? undefined : onGrab({ kind: 'point', index: i })}
+                onDoubleClick={removePoint(i)}
+              >
+                <title>{held ? 'End point (held for presets)' : i === 0 || i === last ? 'End point: drag up or down' : 'Drag to move; double-click to remove'}</title>
+              </circle>
+            </g>
+          );
+        })}
+    </svg>
+  );
+});

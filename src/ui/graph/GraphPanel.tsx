@@ -1,0 +1,155 @@
+// The node graph panel (paper §4.1 "Node graph", Figure 1d), beside the timeline: the clusters of
+// the selected object's (or the active clip's group's) tracks. It and the timeline meet only in
+// the store: every edit here is a graph edit (store/graph-edits.ts) applied as one undo step, a
+// node drag included; selecting a cluster selects its track, and a selected clip lights up its
+// cluster. React Flow keeps the nodes while they are dragged; the document gets them on drop.
+import {
+  applyNodeChanges,
+  Background,
+  Controls,
+  ReactFlow,
+  type Connection,
+  type Edge,
+  type IsValidConnection,
+  type NodeChange,
+  type NodeMouseHandler,
+  type OnNodeDrag,
+} from '@xyflow/react';
+import '@xyflow/react/dist/style.css';
+import { useCallback, useEffect, useMemo, useState, type KeyboardEvent } from 'react';
+import type { SceneDoc } from '../../engine/schema';
+import { findClip, type Target } from '../../store/edits';
+import { connectNodes, moveGraphNode, removeEdges, removeNodes, trackConnectionProblem } from '../../store/graph-edits';
+import { useScene } from '../../store/scene-store';
+import { useUi } from '../../store/ui-store';
+import { targetName } from '../timeline/rows';
+import { ActionNode } from './ActionNode';
+import { AnimationNode } from './AnimationNode';
+import { ClusterHeader } from './ClusterHeader';
+import { EffectNode } from './EffectNode';
+import { FitToCluster } from './FitToCluster';
+import { graphView, parseFlowId, type ClusterInfo, type FlowNode } from './graph-view';
+
+const nodeTypes = { animation: AnimationNode, action: ActionNode, effect: EffectNode, cluster: ClusterHeader };
+const HEADER_HEIGHT = 44;
+
+/** Whose clusters the panel shows: the active clip's track's target, else the selected object. */
+function panelTarget(doc: SceneDoc, selectedClipIds: readonly string[], objectId: string | null): Target | null {
+  const active = selectedClipIds[0] && findClip(doc, selectedClipIds[0]);
+  if (active) return active.track.target;
+  return objectId && doc.objects.some((o) => o.id === objectId) ? { kind: 'object', id: objectId } : null;
+}
+
+export function GraphPanel() {
+  const doc = useScene((state) => state.doc);
+  const selectedClipIds = useUi((state) => state.selectedClipIds);
+  const selectedTrackId = useUi((state) => state.selectedTrackId);
+  const objectId = useUi((state) => state.selectedObjectIds[0] ?? null);
+  const target = panelTarget(doc, selectedClipIds, objectId);
+  const view = useMemo(() => graphView(doc, target, selectedClipIds, selectedTrackId), [doc, target?.kind, target?.id, selectedClipIds, selectedTrackId]);
+  const [nodes, setNodes] = useState<FlowNode[]>(view.nodes);
+  // The document is the truth: a new view replaces the nodes, keeping which of them are selected.
+  useEffect(() => {
+    setNodes((previous) => {
+      const selected = new Set(previous.filter((n) => n.selected).map((n) => n.id));
+      return view.nodes.map((n) => (selected.has(n.id) ? { ...n, selected: true } : n));
+    });
+  }, [view.nodes]);
+  const [selectedEdges, setSelectedEdges] = useState<ReadonlySet<string>>(new Set());
+  const edges = useMemo(() => view.edges.map((e) => (selectedEdges.has(e.id) ? { ...e, selected: true } : e)), [view.edges, selectedEdges]);
+
+  const onNodesChange = useCallback((changes: NodeChange<FlowNode>[]) => setNodes((current) => applyNodeChanges(changes, current)), []);
+  const clusterTop = useCallback((trackId: string) => (view.clusters.find((c) => c.track.id === trackId)?.top ?? 0) + HEADER_HEIGHT, [view.clusters]);
+
+  const onNodeDragStop: OnNodeDrag<FlowNode> = useCallback(
+    (_event, _node, dragged) => {
+      const moves = dragged.filter((n) => n.type !== 'cluster').map((n) => ({ ...parseFlowId(n.id), position: { x: Math.round(n.position.x), y: Math.round(n.position.y - clusterTop(parseFlowId(n.id).trackId)) } }));
+      useScene.getState().apply((d) => moves.reduce((next, m) => moveGraphNode(next, m.trackId, m.id, m.position), d), moves.length > 1 ? 'move nodes' : 'move node');
+    },
+    [clusterTop],
+  );
+
+  const isValidConnection: IsValidConnection = useCallback((connection) => {
+    const source = parseFlowId(connection.source);
+    const target = parseFlowId(connection.target);
+    if (source.trackId !== target.trackId) return false;
+    return trackConnectionProblem(useScene.getState().doc, source.trackId, { source: source.id, target: target.id, sourceHandle: connection.sourceHandle, targetHandle: connection.targetHandle }) === null;
+  }, []);
+  const onConnect = useCallback((connection: Connection) => {
+    const source = parseFlowId(connection.source);
+    const target = parseFlowId(connection.target);
+    useScene.getState().apply((d) => connectNodes(d, source.trackId, { ...connection, source: source.id, target: target.id }), 'connect nodes');
+  }, []);
+
+  const onNodeClick: NodeMouseHandler<FlowNode> = useCallback((_event, node) => {
+    const { trackId } = parseFlowId(node.id);
+    const track = useScene.getState().doc.tracks.find((t) => t.id === trackId);
+    if (track) useUi.getState().selectTrack(trackId, track.clips.map((c) => c.id));
+  }, []);
+  const onEdgeClick = useCallback((event: React.MouseEvent, edge: Edge) => {
+    if (edge.deletable === false) return;
+    setSelectedEdges((current) => (event.shiftKey ? new Set([...current, edge.id]) : new Set([edge.id])));
+  }, []);
+
+  // Delete removes the selected edges and nodes here (never the Effect node), not the timeline's clips.
+  const onKeyDown = (event: KeyboardEvent<HTMLDivElement>) => {
+    if ((event.key !== 'Delete' && event.key !== 'Backspace') || (event.target as HTMLElement).closest('input, select, textarea')) return;
+    const nodeIds = nodes.filter((n) => n.selected && n.deletable !== false && n.type !== 'cluster').map((n) => parseFlowId(n.id));
+    const edgeIds = [...selectedEdges].map(parseFlowId);
+    if (nodeIds.length === 0 && edgeIds.length === 0) return;
+    event.stopPropagation();
+    event.preventDefault();
+    setSelectedEdges(new Set());
+    useScene.getState().apply((d) => {
+      let next = edgeIds.reduce((acc, e) => removeEdges(acc, e.trackId, [e.id]), d);
+      next = nodeIds.reduce((acc, n) => removeNodes(acc, n.trackId, [n.id]), next);
+      return next;
+    }, 'delete from graph');
+  };
+
+  return (
+    <section className="graph-panel" aria-label="Node graph" onKeyDown={onKeyDown}>
+      <header className="graph-panel-head">
+        <h2>Node graph{target ? ` — ${targetName(doc, target)}` : ''}</h2>
+        <GraphSummary clusters={view.clusters} />
+      </header>
+      {!target ? (
+        <p className="hint graph-empty">Select an object or a clip to see its node clusters.</p>
+      ) : view.clusters.length === 0 ? (
+        <p className="hint graph-empty">{targetName(doc, target)} has no tracks yet: drop a preset onto its row of the timeline.</p>
+      ) : (
+        <ReactFlow<FlowNode, Edge>
+          key={`${target.kind}:${target.id}`}
+          nodes={nodes}
+          edges={edges}
+          nodeTypes={nodeTypes}
+          onNodesChange={onNodesChange}
+          onNodeDragStop={onNodeDragStop}
+          onNodeClick={onNodeClick}
+          onEdgeClick={onEdgeClick}
+          onPaneClick={() => setSelectedEdges(new Set())}
+          isValidConnection={isValidConnection}
+          onConnect={onConnect}
+          deleteKeyCode={null}
+          minZoom={0.25}
+          maxZoom={2}
+          proOptions={{ hideAttribution: true }}
+        >
+          <Background gap={20} />
+          <FitToCluster trackId={view.clusters.find((c) => c.highlighted)?.track.id ?? null} nodeIds={view.nodes.map((n) => n.id)} />
+          <Controls showInteractive={false} />
+        </ReactFlow>
+      )}
+    </section>
+  );
+}
+
+function GraphSummary({ clusters }: { clusters: readonly ClusterInfo[] }) {
+  const incomplete = clusters.filter((c) => !c.resolution.ok).length;
+  return (
+    <span className="graph-summary">
+      {clusters.length} cluster{clusters.length === 1 ? '' : 's'}
+      {incomplete > 0 && <span className="graph-incomplete"> · {incomplete} incomplete</span>}
+    </span>
+  );
+}

@@ -1,0 +1,173 @@
+// What the node graph panel shows for a target (paper §4.1 "Node graph", Figure 1d): one cluster
+// per track, each in a band of its own, top to bottom in track order, with the nodes where the
+// document says (graph-local positions; a preset track shows its factory cluster as its first
+// edit will make it). Pure: the document and the selection in, React Flow nodes and edges out.
+import type { Edge, Node } from '@xyflow/react';
+import { effectNodeOf, resolveTrackCluster, type Resolution } from '../../engine/cluster';
+import { easedCurvePoints } from '../../engine/curve';
+import { clipCurve } from '../../engine/evaluate';
+import { actionModule, effectModule, needsMotionPath, usesNodeCurve, type ActionType, type Stylization } from '../../engine/registry';
+import type { Clip, CurvePoint, NodeGraph, SceneDoc, Track } from '../../engine/schema';
+import type { Target } from '../../store/edits';
+import { graphUsers, trackGraph } from '../../store/graph-edits';
+import { trackLabel } from '../timeline/track-label';
+
+/** Node sizes the layout leaves room for (CSS sets the same widths). */
+export const NODE_WIDTH = { animation: 210, action: 170, effect: 170 } as const;
+const NODE_HEIGHT = 170;
+const BAND_GAP = 70;
+const HEADER_HEIGHT = 44;
+
+export interface ClusterInfo {
+  track: Track;
+  graph: NodeGraph;
+  /** Whether the graph is in the document (else the preset's factory cluster, shown as its first edit will make it). */
+  own: boolean;
+  /** How many tracks run the graph. */
+  users: number;
+  resolution: Resolution;
+  /** Flow y of the band's top; node positions are graph-local below it. */
+  top: number;
+  label: string;
+  highlighted: boolean;
+}
+
+type NodeBase = {
+  trackId: string;
+  nodeId: string;
+  highlighted: boolean;
+};
+
+type AnimationOwn = {
+  /** The node's own points (what an edit changes). */
+  points: readonly CurvePoint[];
+  /** What the node draws: for a preset, the points with the ends eased by the clip's Easing (or the preset's own curve). */
+  shown: readonly CurvePoint[];
+  /** Whether the points can be edited here (a preset that builds its own curve ignores them). */
+  editable: boolean;
+  /** A preset's end points stay at (0, 0) and (1, 1) (its Easing sets their tangents). */
+  holdEnds: boolean;
+  note: string | null;
+  /** Arc and staging: time comes from the motion path's Animation node (Figure 6). */
+  timeInput: boolean;
+};
+export type AnimationData = NodeBase & AnimationOwn;
+
+export type ActionData = NodeBase & {
+  action: ActionType;
+  label: string;
+  /** Whether it feeds the Effect node through an edge (a spare node is drawn faded). */
+  running: boolean;
+};
+
+export type EffectData = NodeBase & {
+  stylization: Stylization;
+  incomplete: string | null;
+};
+
+export type HeaderData = {
+  trackId: string;
+  highlighted: boolean;
+};
+
+export type AnimationFlowNode = Node<AnimationData, 'animation'>;
+export type ActionFlowNode = Node<ActionData, 'action'>;
+export type EffectFlowNode = Node<EffectData, 'effect'>;
+export type HeaderFlowNode = Node<HeaderData, 'cluster'>;
+export type FlowNode = AnimationFlowNode | ActionFlowNode | EffectFlowNode | HeaderFlowNode;
+
+/** React Flow ids name the track too: a graph shared by two tracks of one object shows twice. */
+export const flowId = (trackId: string, id: string) => `${trackId}|${id}`;
+export function parseFlowId(id: string): { trackId: string; id: string } {
+  const bar = id.indexOf('|');
+  return { trackId: id.slice(0, bar), id: id.slice(bar + 1) };
+}
+
+export interface GraphView {
+  clusters: ClusterInfo[];
+  nodes: FlowNode[];
+  edges: Edge[];
+}
+
+/** The clip whose Easing the Animation node shows: the active clip when it is on this track, else the track's first. */
+function shownClip(track: Track, activeClipId: string | null): Clip | undefined {
+  return track.clips.find((c) => c.id === activeClipId) ?? track.clips[0];
+}
+
+function animationData(doc: SceneDoc, track: Track, points: readonly CurvePoint[], activeClipId: string | null, resolution: Resolution): AnimationOwn {
+  const effect = effectModule(track.stylization);
+  const custom = effect.custom === true;
+  const editable = usesNodeCurve(track.stylization);
+  const clip = shownClip(track, activeClipId);
+  const action = resolution.ok ? resolution.cluster.action : null;
+  const timeInput = action !== null && action !== 'motionPath' && needsMotionPath(track.stylization, action);
+  if (custom) return { points, shown: points, editable: true, holdEnds: false, note: null, timeInput };
+  if (editable) {
+    const shown = clip ? easedCurvePoints(points, clip.easing) : points;
+    return { points, shown, editable: true, holdEnds: true, note: 'Ends held at (0, 0) and (1, 1); Easing sets their tangents.', timeInput };
+  }
+  const shown = clip && resolution.ok ? clipCurve(doc, track, clip) : points;
+  return { points, shown, editable: false, holdEnds: true, note: `${effect.label} builds this curve from its clips. Set the Effect to Custom to draw your own.`, timeInput };
+}
+
+export function graphView(doc: SceneDoc, target: Target | null, selectedClipIds: readonly string[], selectedTrackId: string | null): GraphView {
+  if (!target) return { clusters: [], nodes: [], edges: [] };
+  const tracks = doc.tracks.filter((t) => t.target.kind === target.kind && t.target.id === target.id);
+  const selected = new Set(selectedClipIds);
+  const activeClipId = selectedClipIds[0] ?? null;
+  const clusters: ClusterInfo[] = [];
+  const nodes: FlowNode[] = [];
+  const edges: Edge[] = [];
+  let top = 0;
+  for (const track of tracks) {
+    const graph = trackGraph(doc, track);
+    const own = track.graphId === graph.id;
+    const resolution = resolveTrackCluster(doc, own ? track : { ...track, graphId: null });
+    const highlighted = selectedTrackId === track.id || track.clips.some((c) => selected.has(c.id));
+    const cluster: ClusterInfo = { track, graph, own, users: own ? graphUsers(doc, graph.id).length : 1, resolution, top, label: trackLabel(doc, track), highlighted };
+    clusters.push(cluster);
+    const bandTop = top + HEADER_HEIGHT;
+    nodes.push({ id: flowId(track.id, '#header'), type: 'cluster', position: { x: 0, y: top }, data: { trackId: track.id, highlighted }, draggable: false, selectable: false, deletable: false, connectable: false });
+    const effectNode = effectNodeOf(graph);
+    const runningActionId = resolution.ok && effectNode ? graph.edges.find((e) => e.target === effectNode.id && e.targetHandle === 'action')?.source : undefined;
+    let bottom = 0;
+    for (const node of graph.nodes) {
+      const base: NodeBase = { trackId: track.id, nodeId: node.id, highlighted };
+      const position = { x: node.position.x, y: bandTop + node.position.y };
+      bottom = Math.max(bottom, node.position.y);
+      const id = flowId(track.id, node.id);
+      if (node.kind === 'animation') {
+        nodes.push({ id, type: 'animation', position, data: { ...base, ...animationData(doc, track, node.curve, activeClipId, resolution) }, deletable: true, dragHandle: '.node-title' });
+      } else if (node.kind === 'action') {
+        nodes.push({ id, type: 'action', position, data: { ...base, action: node.action, label: actionModule(node.action).label, running: runningActionId === node.id }, deletable: true });
+      } else {
+        nodes.push({ id, type: 'effect', position, data: { ...base, stylization: node.stylization, incomplete: resolution.ok ? null : resolution.problem }, deletable: false });
+      }
+    }
+    for (const edge of graph.edges) {
+      edges.push({ id: flowId(track.id, edge.id), source: flowId(track.id, edge.source), target: flowId(track.id, edge.target), sourceHandle: edge.sourceHandle, targetHandle: edge.targetHandle, className: highlighted ? 'highlighted' : undefined });
+    }
+    top = bandTop + bottom + NODE_HEIGHT + BAND_GAP;
+  }
+  // paper Figure 6: arc and staging take their time from the motion path's Animation node.
+  for (const cluster of clusters) {
+    const animation = nodes.find((n): n is AnimationFlowNode => n.type === 'animation' && n.data.trackId === cluster.track.id && n.data.timeInput);
+    if (!animation) continue;
+    const source = clusters.find((c) => c.resolution.ok && c.resolution.cluster.action === 'motionPath' && !c.track.muted);
+    const sourceNode = source && source.graph.nodes.find((n) => n.kind === 'animation' && source.graph.edges.some((e) => e.source === n.id));
+    if (!source || !sourceNode) continue;
+    edges.push({
+      id: `time|${cluster.track.id}`,
+      source: flowId(source.track.id, sourceNode.id),
+      sourceHandle: 'progress',
+      target: animation.id,
+      targetHandle: 'time',
+      className: 'time-input',
+      label: 'time from Motion Path',
+      selectable: false,
+      deletable: false,
+      focusable: false,
+    });
+  }
+  return { clusters, nodes, edges };
+}
