@@ -1,5 +1,6 @@
-// paper §5.1.1: the Animation node's curve editor. Drag a point or a tangent handle; double-click
-// the plot to add a point on the curve, double-click an interior point to remove it. A preset's
+// paper §5.1.1: the Animation node's curve editor. Drag a point or a tangent handle; press on the
+// plot away from the points to add one there (and drag it on), right-click an interior point to
+// remove it. A preset's
 // end points stay at (0, 0) and (1, 1) and their tangents follow the clip's Easing (drawn, not
 // dragged); a custom curve's are free in value. A drag previews live and is one undo step.
 import { memo, useMemo, useRef, type PointerEvent } from 'react';
@@ -99,14 +100,20 @@ export const CurveEditor = memo(function CurveEditor({ trackId, nodeId, points, 
     drag.current = null;
     useScene.getState().commitGesture();
   };
-  const onDoubleClick = (event: React.MouseEvent<SVGSVGElement>) => {
-    if (!editable) return;
+  /** A press on the plot away from the points adds a point at that time, on the curve, and drags it (one undo step). */
+  const onPlotPointerDown = (event: PointerEvent<SVGSVGElement>) => {
+    if (!editable || event.button !== 0 || (event.target as Element).closest('[data-point], [data-tangent]')) return;
     event.stopPropagation();
-    const [t] = dataAt(event, range);
-    const { points: next, index } = addCurvePoint(points, t);
-    if (index >= 0) useScene.getState().apply((doc) => setAnimationCurve(doc, trackId, nodeId, next), 'add curve point');
+    const [t, v] = dataAt(event, range);
+    const { points: added, index } = addCurvePoint(points, t);
+    if (index < 0) return;
+    svg.current!.setPointerCapture(event.pointerId);
+    useScene.getState().beginGesture('add curve point');
+    drag.current = { grab: { kind: 'point', index }, range, base: added };
+    commit(moveCurvePoint(added, index, t, v, rules));
   };
   const removePoint = (index: number) => (event: React.MouseEvent) => {
+    event.preventDefault();
     event.stopPropagation();
     if (editable && index > 0 && index < points.length - 1) useScene.getState().apply((doc) => setAnimationCurve(doc, trackId, nodeId, removeCurvePoint(points, index)), 'remove curve point');
   };
@@ -124,7 +131,7 @@ export const CurveEditor = memo(function CurveEditor({ trackId, nodeId, points, 
       onPointerMove={onPointerMove}
       onPointerUp={onPointerUp}
       onPointerCancel={onPointerUp}
-      onDoubleClick={onDoubleClick}
+      onPointerDown={onPlotPointerDown}
     >
       <rect className="curve-frame" x={PAD.left} y={PAD.top} width={INNER_W} height={INNER_H} />
       <line className="curve-grid" x1={PAD.left} x2={PAD.left + INNER_W} y1={sy(0, range)} y2={sy(0, range)} />
@@ -152,9 +159,9 @@ export const CurveEditor = memo(function CurveEditor({ trackId, nodeId, points, 
                 r={5}
                 data-point={i}
                 onPointerDown={held ? undefined : onGrab({ kind: 'point', index: i })}
-                onDoubleClick={removePoint(i)}
+                onContextMenu={removePoint(i)}
               >
-                <title>{held ? 'End point (held for presets)' : i === 0 || i === last ? 'End point: drag up or down' : 'Drag to move; double-click to remove'}</title>
+                <title>{held ? 'End point (held for presets)' : i === 0 || i === last ? 'End point: drag up or down' : 'Drag to move; right-click to remove'}</title>
               </circle>
             </g>
           );

@@ -1,19 +1,22 @@
 // Brings the highlighted cluster into view when the selection moves to another track (a clip
 // clicked on the timeline, a cluster clicked here), so the cluster being worked on is readable
-// however many tracks the object has. Inside <ReactFlow>, for its viewport.
+// however many tracks the object has (and again when a node is added to it or removed). Inside <ReactFlow>, for its viewport.
 import { useNodesInitialized, useReactFlow } from '@xyflow/react';
-import { useEffect } from 'react';
+import { useEffect, useRef } from 'react';
 import { flowId } from './graph-view';
 
 export function FitToCluster({ trackId, nodeIds }: { trackId: string | null; nodeIds: readonly string[] }) {
   const { fitView } = useReactFlow();
   const ready = useNodesInitialized();
+  const ids = trackId ? nodeIds.filter((id) => id.startsWith(flowId(trackId, ''))) : nodeIds;
+  // When the cluster in focus changes or gains or loses a node, not on every edit of it (React
+  // Flow measures replaced nodes again, so `ready` flickers on edits: it is not the trigger).
+  const key = `${trackId} ${ids.length}`;
+  const fitted = useRef<string | null>(null);
   useEffect(() => {
-    if (!ready) return;
-    const ids = trackId ? nodeIds.filter((id) => id.startsWith(flowId(trackId, ''))) : nodeIds;
+    if (!ready || fitted.current === key) return;
+    fitted.current = key;
     void fitView({ nodes: ids.map((id) => ({ id })), padding: 0.08, maxZoom: 1.1, duration: 0 });
-    // Only when the cluster in focus changes, not on every edit of it.
-    // eslint-disable-next-line react-hooks/exhaustive-deps
-  }, [trackId, ready]);
+  }, [key, ready, fitView, ids]);
   return null;
 }

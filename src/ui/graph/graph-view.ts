@@ -127,7 +127,7 @@ export function graphView(doc: SceneDoc, target: Target | null, selectedClipIds:
     const cluster: ClusterInfo = { track, graph, own, users: own ? graphUsers(doc, graph.id).length : 1, resolution, top, label: trackLabel(doc, track), highlighted };
     clusters.push(cluster);
     const bandTop = top + HEADER_HEIGHT;
-    nodes.push({ id: flowId(track.id, '#header'), type: 'cluster', position: { x: 0, y: top }, data: { trackId: track.id, highlighted }, draggable: false, selectable: false, deletable: false, connectable: false });
+    nodes.push({ id: flowId(track.id, '#header'), type: 'cluster', position: { x: 0, y: top }, data: { trackId: track.id, highlighted }, zIndex: 10, draggable: false, selectable: false, deletable: false, connectable: false });
     const effectNode = effectNodeOf(graph);
     const runningActionId = resolution.ok && effectNode ? graph.edges.find((e) => e.target === effectNode.id && e.targetHandle === 'action')?.source : undefined;
     let bottom = 0;
