@@ -48,11 +48,18 @@ export function GraphPanel() {
   const target = panelTarget(doc, selectedClipIds, objectId);
   const view = useMemo(() => graphView(doc, target, selectedClipIds, selectedTrackId), [doc, target?.kind, target?.id, selectedClipIds, selectedTrackId]);
   const [nodes, setNodes] = useState<FlowNode[]>(view.nodes);
-  // The document is the truth: a new view replaces the nodes, keeping which of them are selected.
+  // The document is the truth: a new view replaces the nodes, keeping which of them are selected,
+  // and keeping the very node object where nothing it shows changed, so React Flow re-renders only
+  // the nodes an edit touched (a curve drag re-renders its Animation node alone).
   useEffect(() => {
     setNodes((previous) => {
-      const selected = new Set(previous.filter((n) => n.selected).map((n) => n.id));
-      return view.nodes.map((n) => (selected.has(n.id) ? { ...n, selected: true } : n));
+      const before = new Map(previous.map((n) => [n.id, n]));
+      return view.nodes.map((n) => {
+        const old = before.get(n.id);
+        if (!old) return n;
+        if (old.type === n.type && sameData(old.data, n.data) && old.position.x === n.position.x && old.position.y === n.position.y) return old;
+        return old.selected ? ({ ...n, selected: true } as FlowNode) : n;
+      });
     });
   }, [view.nodes]);
   const [selectedEdges, setSelectedEdges] = useState<ReadonlySet<string>>(new Set());
@@ -137,11 +144,16 @@ export function GraphPanel() {
         >
           <Background gap={20} />
           <FitToCluster trackId={view.clusters.find((c) => c.highlighted)?.track.id ?? null} nodeIds={view.nodes.map((n) => n.id)} />
-          <Controls showInteractive={false} />
+          <Controls showInteractive={false} position="bottom-right" />
         </ReactFlow>
       )}
     </section>
   );
+}
+
+function sameData(a: Record<string, unknown>, b: Record<string, unknown>): boolean {
+  const keys = Object.keys(a);
+  return keys.length === Object.keys(b).length && keys.every((key) => a[key] === b[key]);
 }
 
 function GraphSummary({ clusters }: { clusters: readonly ClusterInfo[] }) {

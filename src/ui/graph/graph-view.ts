@@ -94,6 +94,17 @@ function shownClip(track: Track, activeClipId: string | null): Clip | undefined 
   return track.clips.find((c) => c.id === activeClipId) ?? track.clips[0];
 }
 
+// The eased curve a preset's Animation node draws, kept per points and Easing object: an edit
+// elsewhere leaves both as they were, so the node's data stays the same and it does not re-render.
+const easedCache = new WeakMap<readonly CurvePoint[], WeakMap<Clip['easing'], readonly CurvePoint[]>>();
+function easedOnce(points: readonly CurvePoint[], easing: Clip['easing']): readonly CurvePoint[] {
+  let byEasing = easedCache.get(points);
+  if (!byEasing) easedCache.set(points, (byEasing = new WeakMap()));
+  let eased = byEasing.get(easing);
+  if (!eased) byEasing.set(easing, (eased = easedCurvePoints(points, easing)));
+  return eased;
+}
+
 function animationData(doc: SceneDoc, track: Track, points: readonly CurvePoint[], activeClipId: string | null, resolution: Resolution): AnimationOwn {
   const effect = effectModule(track.stylization);
   const custom = effect.custom === true;
@@ -103,7 +114,7 @@ function animationData(doc: SceneDoc, track: Track, points: readonly CurvePoint[
   const timeInput = action !== null && action !== 'motionPath' && needsMotionPath(track.stylization, action);
   if (custom) return { points, shown: points, editable: true, holdEnds: false, note: null, timeInput };
   if (editable) {
-    const shown = clip ? easedCurvePoints(points, clip.easing) : points;
+    const shown = clip ? easedOnce(points, clip.easing) : points;
     return { points, shown, editable: true, holdEnds: true, note: 'Ends held at (0, 0) and (1, 1); Easing sets their tangents.', timeInput };
   }
   const shown = clip && resolution.ok ? clipCurve(doc, track, clip) : points;
