@@ -16,7 +16,7 @@ import {
   type OnNodeDrag,
 } from '@xyflow/react';
 import '@xyflow/react/dist/style.css';
-import { useCallback, useEffect, useMemo, useState, type KeyboardEvent } from 'react';
+import { useCallback, useEffect, useMemo, useRef, useState, type KeyboardEvent } from 'react';
 import type { SceneDoc } from '../../engine/schema';
 import { findClip, type Target } from '../../store/edits';
 import { connectNodes, moveGraphNode, removeEdges, removeNodes, trackConnectionProblem } from '../../store/graph-edits';
@@ -63,7 +63,21 @@ export function GraphPanel() {
     });
   }, [view.nodes]);
   const [selectedEdges, setSelectedEdges] = useState<ReadonlySet<string>>(new Set());
-  const edges = useMemo(() => view.edges.map((e) => (selectedEdges.has(e.id) ? { ...e, selected: true } : e)), [view.edges, selectedEdges]);
+  // Edges too keep their objects while unchanged, and the list its identity when no edge changed.
+  const previousEdges = useRef<Edge[]>([]);
+  const edges = useMemo(() => {
+    const before = new Map(previousEdges.current.map((e) => [e.id, e]));
+    let changed = view.edges.length !== previousEdges.current.length;
+    const next = view.edges.map((e, i) => {
+      const wanted = selectedEdges.has(e.id) ? { ...e, selected: true } : e;
+      const old = before.get(e.id);
+      const same = old && old.source === wanted.source && old.target === wanted.target && old.className === wanted.className && Boolean(old.selected) === Boolean(wanted.selected);
+      if (!same || previousEdges.current[i] !== old) changed = true;
+      return same ? old : wanted;
+    });
+    if (changed) previousEdges.current = next;
+    return previousEdges.current;
+  }, [view.edges, selectedEdges]);
 
   const onNodesChange = useCallback((changes: NodeChange<FlowNode>[]) => setNodes((current) => applyNodeChanges(changes, current)), []);
   const clusterTop = useCallback((trackId: string) => (view.clusters.find((c) => c.track.id === trackId)?.top ?? 0) + HEADER_HEIGHT, [view.clusters]);

@@ -1,0 +1,53 @@
+import { expect, test } from '@playwright/test';
+import { openApp } from './canvas';
+import { commitCount, frameAfterPointer, installFigureProbes, rendersSince } from './figure-probes';
+
+// The figures of the node graph issue: over 30 steps of dragging a point of an Animation node's
+// curve (the fish's first Bend clip in the demo), the time from the pointer event to the frame
+// drawn, and how many React components rendered per step (aim: the Animation node, its clip and
+// the viewport).
+test('dragging a curve point in the node graph draws the next frame promptly and re-renders little', async ({ page }) => {
+  test.setTimeout(120_000);
+  await installFigureProbes(page);
+  await openApp(page);
+  await page.getByRole('button', { name: 'Node graph' }).click();
+  const clip = page.getByRole('button', { name: 'Bend »' });
+  await clip.click();
+  const editor = page.getByRole('region', { name: 'Node graph' }).locator('.react-flow__node').filter({ has: page.locator('[data-node-kind="animation"]') }).filter({ has: page.locator('.highlighted') }).getByRole('img', { name: 'Animation curve editor' });
+  // The panel frames the selected clip's cluster once it is laid out: wait until the node stays put.
+  let box = (await editor.boundingBox())!;
+  await expect.poll(async () => {
+    const now = (await editor.boundingBox())!;
+    const still = Math.abs(now.x - box.x) < 0.5 && Math.abs(now.y - box.y) < 0.5;
+    box = now;
+    return still;
+  }).toBe(true);
+  const line = await clip.getByTestId('clip-curve-line').getAttribute('d');
+
+  // A press on the plot adds a point at its middle and drags it.
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height * 0.6);
+  await page.mouse.down();
+  const latencies: number[] = [];
+  const draws: number[] = [];
+  const rendersPerStep: number[] = [];
+  for (let step = 0; step < 30; step++) {
+    const before = await commitCount(page);
+    await page.mouse.move(box.x + box.width / 2 + (step % 2) * 2, box.y + box.height * (0.55 - step * 0.012));
+    const [latency, draw] = await frameAfterPointer(page);
+    latencies.push(latency);
+    draws.push(draw);
+    rendersPerStep.push(await rendersSince(page, before));
+  }
+  await page.mouse.up();
+  const median = (list: number[]) => [...list].sort((a, b) => a - b)[15]!;
+  const summary =
+    `curve-drag figures: pointer→frame median ${median(latencies).toFixed(1)} ms (min ${Math.min(...latencies).toFixed(1)}, max ${Math.max(...latencies).toFixed(1)}) over 30 steps, ` +
+    `of which evaluating and drawing the frame took a median ${median(draws).toFixed(1)} ms; ` +
+    `React components rendered per step: median ${median(rendersPerStep)}, max ${Math.max(...rendersPerStep)}`;
+  console.log(summary);
+  test.info().annotations.push({ type: 'figures', description: summary });
+  await expect.poll(() => clip.getByTestId('clip-curve-line').getAttribute('d')).not.toBe(line);
+  // One undo step for the whole drag, the added point included.
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect.poll(() => clip.getByTestId('clip-curve-line').getAttribute('d')).toBe(line);
+});
