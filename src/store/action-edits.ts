@@ -1,7 +1,7 @@
 // Switching the Action node of a track's cluster (paper §5.2 anticipation, Figure 8d: Bend,
 // Scale or Rotate). The clips keep their timing; their parameters become the new Action's,
 // keeping any value that still fits and taking the defaults for the rest.
-import { presetGraph, trackCluster } from '../engine/cluster';
+import { effectNodeOf, inputNode, presetGraph, trackCluster } from '../engine/cluster';
 import { DEFAULT_CURVE } from '../engine/curve';
 import { clipParamsSchema, defaultClipParams, effectModule, type ActionType } from '../engine/registry';
 import type { ClipParams, NodeGraph, SceneDoc, Stylization, Track } from '../engine/schema';
@@ -40,7 +40,11 @@ export function setTrackAction(doc: SceneDoc, trackId: string, action: ActionTyp
     if (graph && sharedWith.length === 0) graphs = graphs.filter((g) => g !== graph);
   } else if (graph && sharedWith.length === 0) {
     graphId = graph.id;
-    graphs = graphs.map((g) => (g !== graph ? g : { ...g, nodes: g.nodes.map((n) => (n.kind === 'action' ? { ...n, action } : n)) }));
+    // The Action node feeding the Effect changes; spare Action nodes of the graph stay as they are.
+    const effect = effectNodeOf(graph);
+    const running = effect && inputNode(graph, effect.id, 'action');
+    if (running?.kind !== 'action') return doc;
+    graphs = graphs.map((g) => (g !== graph ? g : { ...g, nodes: g.nodes.map((n) => (n === running ? { ...n, action } : n)) }));
   } else {
     // A graph of its own (a shared graph is copied, so the other tracks keep theirs).
     const base = graph ?? presetGraph(track.stylization, 'unused');

@@ -224,3 +224,14 @@ describe('sharing one graph among objects (paper Figure 8f)', () => {
     expect(Object.keys(assigned.tracks[0]!.clips[0]!.params).sort()).toEqual(Object.keys(defaultClipParams('bend')).sort());
   });
 });
+
+describe('the inspector’s Action switch on a graph with a spare Action node', () => {
+  it('changes the Action node feeding the Effect and leaves the spare one as it was', () => {
+    const doc = anticipation();
+    const added = addActionNode(doc, 'a', 'scale', { x: 250, y: 160 });
+    const switched = setTrackAction(added.doc, 'a', 'rotate');
+    const actions = switched.graphs[0]!.nodes.filter((n) => n.kind === 'action').map((n) => (n.kind === 'action' ? n.action : null));
+    expect(actions).toEqual(['rotate', 'scale']);
+    expect(runningCluster(switched, switched.tracks[0]!)?.action).toBe('rotate');
+  });
+});
