@@ -10,6 +10,7 @@ import { clipsOfActiveKind, isMixed } from '../../store/multi-clip-edits';
 import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';
 import { runningCluster, trackCluster } from '../../engine/cluster';
+import { graphUsers } from '../../store/graph-edits';
 import { clipCurve } from '../../engine/evaluate';
 import { clipInactiveReason } from '../../engine/requirements';
 import { applyTiming } from './clip-edits';
@@ -24,6 +25,7 @@ function ClipInspector({ doc, locations, selectedCount }: { doc: SceneDoc; locat
   const { track, clip } = locations[0]!;
   const cluster = trackCluster(doc, track);
   const running = runningCluster(doc, track) !== null;
+  const sharedBy = graphUsers(doc, track.graphId).length;
   const inactive = clipInactiveReason(doc, track, clip);
   const clips = locations.map((l) => l.clip);
   const ids = clips.map((c) => c.id);
@@ -36,6 +38,11 @@ function ClipInspector({ doc, locations, selectedCount }: { doc: SceneDoc; locat
         {label} — {targetName(doc, track.target)}
       </h2>
       {inactive && <p className="inactive-note" role="note">Inactive: {inactive}</p>}
+      {sharedBy > 1 && (
+        <p className="hint" data-testid="shared-graph">
+          Its node graph “{doc.graphs.find((g) => g.id === track.graphId)?.name}” is shared by {sharedBy} tracks: editing the graph changes all of them.
+        </p>
+      )}
       {locations.length > 1 && (
         <p className="multi-edit" data-testid="multi-edit">
           Editing {locations.length} {label} clips ({owners.join(', ')}): a change applies to all of them; “—” marks values that differ.
