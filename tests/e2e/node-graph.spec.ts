@@ -192,6 +192,7 @@ test('a custom "wing flap" (Bend Deformation, a wave-shaped curve, Figure 8e) ma
 
   // Make unique splits a copy for the fish; undo puts the shared graph back.
   await page.locator('[data-clip-id]').nth(1).click();
+  await expect(page.getByTestId('shared-graph')).toContainText('“Wing flap” is shared by 2 tracks');
   await graph(page).getByRole('button', { name: 'Make unique' }).click();
   await expect(graph(page).getByTestId('graph-status')).toHaveText('Custom stylization');
   await expect(page.getByRole('list', { name: 'My stylizations' }).getByRole('button')).toHaveCount(2);
