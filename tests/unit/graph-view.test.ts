@@ -3,8 +3,10 @@
 // cluster highlighted, arc's time input from the motion path (Figure 6), incomplete clusters named.
 import { describe, expect, it } from 'vitest';
 import demoScene from '../../src/io/demo-scene.json';
-import { removeEdges, moveGraphNode, trackGraph } from '../../src/store/graph-edits';
-import { graphView, NODE_WIDTH, parseFlowId } from '../../src/ui/graph/graph-view';
+import { clipCurve } from '../../src/engine/evaluate';
+import { moveGraphNode, removeEdges, setAnimationCurve, trackGraph } from '../../src/store/graph-edits';
+import { patchClipsEasing } from '../../src/store/multi-clip-edits';
+import { graphView, NODE_WIDTH, parseFlowId, type AnimationFlowNode } from '../../src/ui/graph/graph-view';
 import { restore } from './helpers/scene';
 
 const doc = restore(demoScene);
@@ -54,5 +56,27 @@ describe('the graph panel’s view of an object', () => {
     const effect = graphView(cut, fish, [], null).nodes.find((n) => n.type === 'effect' && parseFlowId(n.id).trackId === bend.id)!;
     expect(effect.data).toMatchObject({ incomplete: 'no Action node is connected to the Effect node' });
     expect(cut.tracks.find((t) => t.id === bend.id)!.clips).toEqual(bend.clips); // the clips stay, with their parameters
+  });
+});
+
+describe('the inspector and the graph read one document', () => {
+  it('an Easing edit in the inspector shows on the Animation node; a curve edit in the graph shows in the inspector’s plot', async () => {
+    const bend = doc.tracks.find((t) => t.target.id === 'fish' && t.stylization === 'bend')!;
+    const clip = bend.clips[0]!;
+    const eased = patchClipsEasing(doc, [clip.id], { mode: 'slowOut', startSpeed: 3 });
+    const animation = (d: typeof doc) => graphView(d, fish, [clip.id], null).nodes.find((n): n is AnimationFlowNode => n.type === 'animation' && parseFlowId(n.id).trackId === bend.id)!;
+    expect(animation(eased).data.shown[0]!.outTangent).toBe(3);
+    const nodeId = animation(eased).data.nodeId;
+    const points = [
+      { time: 0, value: 0, inTangent: 0, outTangent: 0 },
+      { time: 0.5, value: 0.9, inTangent: 0, outTangent: 0 },
+      { time: 1, value: 1, inTangent: 0, outTangent: 0 },
+    ];
+    const drawn = setAnimationCurve(eased, bend.id, nodeId, points);
+    const track = drawn.tracks.find((t) => t.id === bend.id)!;
+    const plot = clipCurve(drawn, track, track.clips[0]!);
+    expect(plot.map((p) => [p.time, p.value])).toEqual([[0, 0], [0.5, 0.9], [1, 1]]);
+    expect(plot[0]!.outTangent).toBe(3); // the clip's Easing still sets the end tangent of a preset
+    expect(animation(drawn).data.shown).toEqual(plot);
   });
 });
