@@ -93,7 +93,7 @@ export const ClusterHeader = memo(function ClusterHeader({ data }: NodeProps<Hea
                   event.stopPropagation();
                   setAdding(false);
                   const bottom = Math.max(0, ...graph.nodes.map((n) => n.position.y));
-                  apply((d) => addActionNode(d, track.id, action, { x: 250, y: bottom + 150 }).doc, `add ${actionModule(action).label} node`);
+                  apply((d) => addActionNode(d, track.id, action, { x: 250, y: bottom + 210 }).doc, `add ${actionModule(action).label} node`);
                 }}
               >
                 {actionModule(action).label}
