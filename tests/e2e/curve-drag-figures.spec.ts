@@ -6,7 +6,7 @@ import { commitCount, frameAfterPointer, installFigureProbes, rendersSince } fro
 // curve (the fish's first Bend clip in the demo), the time from the pointer event to the frame
 // drawn, and how many React components rendered per step (aim: the Animation node, its clip and
 // the viewport).
-test('dragging a curve point in the node graph draws the next frame promptly and re-renders little', async ({ page }) => {
+test('dragging a curve point in the node graph: time to the frame drawn and components rendered per step, and one undo step', async ({ page }) => {
   test.setTimeout(120_000);
   await installFigureProbes(page);
   await openApp(page);
@@ -27,6 +27,7 @@ test('dragging a curve point in the node graph draws the next frame promptly and
   // A press on the plot adds a point at its middle and drags it.
   await page.mouse.move(box.x + box.width / 2, box.y + box.height * 0.6);
   await page.mouse.down();
+  await expect(editor.locator('[data-point]')).toHaveCount(3); // the preset's two ends and the new point
   const latencies: number[] = [];
   const draws: number[] = [];
   const rendersPerStep: number[] = [];
