@@ -10,9 +10,21 @@ const graph = (page: Page) => page.getByRole('region', { name: 'Node graph' });
 const node = (page: Page, trackId: string, kind: string, action?: string) =>
   graph(page).locator(`.react-flow__node[data-id^="${trackId}|"]`).filter({ has: page.locator(`[data-node-kind="${kind}"]${action ? `[data-action="${action}"]` : ''}`) });
 
+/** Where `locator` is once it has stopped moving (React Flow animates the view to a new node). */
+async function settledBox(page: Page, locator: Locator): Promise<{ x: number; y: number; width: number; height: number }> {
+  let last = await locator.boundingBox();
+  for (let tries = 0; tries < 50; tries++) {
+    await page.waitForTimeout(100);
+    const box = await locator.boundingBox();
+    if (box && last && box.x === last.x && box.y === last.y) return box;
+    last = box;
+  }
+  throw new Error('the handle kept moving');
+}
+
 async function dragBetween(page: Page, from: Locator, to: Locator): Promise<void> {
-  const a = (await from.boundingBox())!;
-  const b = (await to.boundingBox())!;
+  const a = await settledBox(page, from);
+  const b = await settledBox(page, to);
   await page.mouse.move(a.x + a.width / 2, a.y + a.height / 2);
   await page.mouse.down();
   await page.mouse.move((a.x + b.x) / 2, (a.y + b.y) / 2 + 10, { steps: 6 });
@@ -26,7 +38,7 @@ async function openDuckDash(page: Page): Promise<void> {
   await openApp(page);
   await page.getByRole('button', { name: 'Scene ▾' }).click();
   await page.getByRole('menuitem', { name: /Duck dash/ }).click();
-  await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue('Duck dash (paper Figure 2 a–c)');
+  await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue('Duck dash (paper Figure 2 a–d)');
 }
 
 test('anticipation switched from Bend to Rotate by connecting a Rotate node: incomplete mid-way, then the duck turns instead of bending; a node drag is undone', async ({ page }) => {
@@ -42,7 +54,7 @@ test('anticipation switched from Bend to Rotate by connecting a Rotate node: inc
   const clip = page.getByRole('button', { name: 'Anticipation »' });
   await clip.click();
   // One cluster per track of the duck; the clip's cluster is the highlighted one.
-  await expect(graph(page).getByText('3 clusters')).toBeVisible();
+  await expect(graph(page).getByText('4 clusters')).toBeVisible();
   const header = graph(page).locator('.cluster-header[data-track-id="duck-anticipation"]');
   await expect(header).toHaveClass(/highlighted/);
   await expect(header.getByTestId('graph-status')).toHaveText('Preset cluster');
