@@ -16,6 +16,7 @@ import { fileURLToPath } from 'node:url';
 import * as THREE from 'three';
 import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
 import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
+import { ConvexHull } from 'three/examples/jsm/math/ConvexHull.js';
 
 // Node 20 has Blob but no FileReader; GLTFExporter (binary mode) only uses
 // readAsArrayBuffer + onloadend, so this is all it needs.
@@ -155,6 +156,53 @@ function boundsOf(geometry) {
   return { min: min.toArray().map(round), max: max.toArray().map(round) };
 }
 
+/**
+ * The collision proxy of a model (paper §5: a collider cheaper than the mesh): the convex hull of
+ * the mesh's extreme vertices in the 66 directions of a twice-subdivided octahedron, which include
+ * the six axes, so a model's lowest point is on its proxy. A few dozen vertices, so the engine's
+ * CPU lattice deforms it every frame for little.
+ */
+function colliderOf(geometry) {
+  const directions = new THREE.OctahedronGeometry(1, 2).getAttribute('position');
+  const position = geometry.getAttribute('position');
+  const vertex = new THREE.Vector3();
+  const direction = new THREE.Vector3();
+  const chosen = new Set();
+  for (let d = 0; d < directions.count; d++) {
+    direction.fromBufferAttribute(directions, d).normalize();
+    let best = -1, bestDot = -Infinity;
+    for (let v = 0; v < position.count; v++) {
+      const dot = vertex.fromBufferAttribute(position, v).dot(direction);
+      if (dot > bestDot + 1e-9) { bestDot = dot; best = v; }
+    }
+    chosen.add(best);
+  }
+  const points = [...chosen].sort((a, b) => a - b).map((v) => new THREE.Vector3().fromBufferAttribute(position, v));
+  const hull = new ConvexHull().setFromPoints(points);
+  const round = (v) => Number(v.toFixed(5)) + 0;
+  const used = new Map();
+  const positions = [];
+  const indices = [];
+  for (const face of hull.faces) {
+    let edge = face.edge;
+    const loop = [];
+    do {
+      loop.push(edge.head().point);
+      edge = edge.next;
+    } while (edge !== face.edge);
+    const ids = loop.map((point) => {
+      const key = points.indexOf(point);
+      if (!used.has(key)) {
+        used.set(key, positions.length / 3);
+        positions.push(round(point.x), round(point.y), round(point.z));
+      }
+      return used.get(key);
+    });
+    for (let i = 1; i + 1 < ids.length; i++) indices.push(ids[0], ids[i], ids[i + 1]);
+  }
+  return { positions, indices };
+}
+
 async function main() {
   const models = { ball, duck, fish, floor, box, cylinder, cone, torus, capsule };
   const catalog = {};
@@ -164,8 +212,8 @@ async function main() {
     const geometry = build();
     const file = `models/${name}.glb`;
     writeFileSync(join(ROOT, 'public', file), await exportGlb(name, geometry));
-    catalog[name] = { file, ...boundsOf(geometry) };
-    console.log(`wrote public/${file}`, catalog[name].min, catalog[name].max);
+    catalog[name] = { file, ...boundsOf(geometry), triangles: geometry.index.count / 3, collider: colliderOf(geometry) };
+    console.log(`wrote public/${file}`, catalog[name].min, catalog[name].max, `collider: ${catalog[name].collider.indices.length / 3} triangles`);
   }
   const catalogPath = join(ROOT, 'src/engine/model-catalog.json');
   writeFileSync(catalogPath, JSON.stringify(catalog, null, 2) + '\n');

@@ -97,6 +97,8 @@ export const objectSchema = z.object({
   color: color.default('#ffffff'),
   /** Hidden objects are not drawn; they still animate. (Added with a default: older documents read as shown.) */
   hidden: z.boolean().default(false),
+  /** Whether it takes part in collisions and gets event markers (paper §4.1). Added with a default: older documents read as colliders. */
+  collider: z.boolean().default(true),
 }).superRefine((object, context) => {
   if (object.model === CUSTOM_MODEL && !object.custom) {
     context.addIssue({ code: 'custom', path: ['custom'], message: 'a custom model needs its hash, file name and box', input: undefined });

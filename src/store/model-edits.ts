@@ -23,6 +23,7 @@ export function addCustomObject(doc: SceneDoc, custom: CustomModel, name: string
     scale: [1, 1, 1] as [number, number, number],
     color: '#ffffff',
     hidden: false,
+    collider: true,
   };
   return { doc: { ...doc, objects: [...doc.objects, object] }, objectId };
 }

@@ -51,6 +51,7 @@ export function addObject(doc: SceneDoc, model: string): { doc: SceneDoc; object
     scale: [1, 1, 1],
     color: entry.color,
     hidden: false,
+    collider: true,
   };
   return { doc: { ...doc, objects: [...doc.objects, object] }, objectId };
 }
@@ -141,4 +142,11 @@ export function setObjectsHidden(doc: SceneDoc, objectIds: readonly string[], hi
   const ids = new Set(objectIds);
   if (!doc.objects.some((o) => ids.has(o.id) && o.hidden !== hidden)) return doc;
   return { ...doc, objects: doc.objects.map((o) => (ids.has(o.id) ? { ...o, hidden } : o)) };
+}
+
+/** Marks objects as colliders or not (paper §4.1 event markers: a floor is one, a cloud decoration need not be). */
+export function setObjectsCollider(doc: SceneDoc, objectIds: readonly string[], collider: boolean): SceneDoc {
+  const ids = new Set(objectIds);
+  if (!doc.objects.some((o) => ids.has(o.id) && o.collider !== collider)) return doc;
+  return { ...doc, objects: doc.objects.map((o) => (ids.has(o.id) ? { ...o, collider } : o)) };
 }

@@ -47,7 +47,7 @@ export function emptyScene(name = 'Untitled'): SceneDoc {
     version: SCENE_VERSION,
     name,
     settings: { fps: 30, duration: 4 },
-    objects: [{ id: 'floor', name: 'Floor', model: 'floor', position: [0, 0, 0], rotation: [0, 0, 0], scale: [1, 1, 1], color: '#d9d4c7', hidden: false }],
+    objects: [{ id: 'floor', name: 'Floor', model: 'floor', position: [0, 0, 0], rotation: [0, 0, 0], scale: [1, 1, 1], color: '#d9d4c7', hidden: false, collider: true }],
     groups: [],
     paths: [],
     graphs: [],
