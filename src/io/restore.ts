@@ -130,7 +130,11 @@ function parseUnsafe(input: unknown): ParseResult {
   const top = migrated.doc;
   const name = safeName(restoreField(z.string().max(LIMITS.nameLength), top.name, 'Untitled', ['name'], report), 'name', report);
   const settings = restoreSettings(top.settings, report);
-  const objects = restoreList(objectSchema, lists.objects, 'objects', 'object', report);
+  // A collider flag that is not a boolean is put back to its default, not a reason to lose the object.
+  const objectInputs = lists.objects.map((raw, index) =>
+    isRecord(raw) && raw.collider !== undefined ? { ...raw, collider: restoreField(z.boolean(), raw.collider, true, ['objects', index, 'collider'], report) } : raw,
+  );
+  const objects = restoreList(objectSchema, objectInputs, 'objects', 'object', report);
   const groups = restoreList(groupSchema, lists.groups, 'groups', 'group', report);
   const paths = restoreList(pathSchema, lists.paths, 'paths', 'path', report);
   // A parametric shape's vertices are its parameters' to make, whatever the file says.
