@@ -10,7 +10,9 @@ import { loadDemoScene } from '../src/io/demo';
 import { parseScene } from '../src/io/restore';
 import { parseSceneHash, toBase64Url } from '../src/io/share-link';
 import { zlibSync } from 'fflate';
-import { principlesStressInput, stressSceneInput } from '../tests/fixtures/stress-scene';
+import { collisionStressInput, principlesStressInput, stressSceneInput } from '../tests/fixtures/stress-scene';
+import { contactMarkers } from '../src/engine/collision/sweep';
+import { CollisionWorld } from '../src/engine/collision/world';
 import { mulberry32 } from '../tests/unit/helpers/random';
 
 interface Figure { median: number; min: number; max: number }
@@ -174,3 +176,19 @@ const limitResult = parseScene(atLimit);
 if (!limitResult.ok) throw new Error(limitResult.errors.join('\n'));
 const limitDoc = limitResult.doc;
 report('compile at the clip limit', measure([() => compileScene(limitDoc)], 1, 5, 1)[0]!);
+
+// Collisions (issue 9): the whole timeline swept for event markers (what the worker does after
+// an edit), and the live check of one frame during playback, on the demo and on 20 colliding
+// ~2k-triangle objects that move and deform in every frame (10 s at 60 fps).
+const collisionResult = parseScene(collisionStressInput());
+if (!collisionResult.ok) throw new Error(collisionResult.errors.join('\n'));
+const collisionDoc = collisionResult.doc;
+const demoMarkers = contactMarkers(demo);
+const stressMarkers = contactMarkers(collisionDoc);
+report('collision sweep demo', measure([() => contactMarkers(demo)], 1, 15, 3)[0]!);
+report('collision sweep stress', measure([() => contactMarkers(collisionDoc)], 1, 7, 1)[0]!);
+const liveWorld = new CollisionWorld();
+const collisionTime = frameTime(collisionDoc);
+report('collision frame stress', measure([(i) => liveWorld.stepAt(collisionDoc, collisionTime(i))], 20, 40, 60)[0]!);
+const collisionGrowth = heapGrowth((t) => liveWorld.stepAt(collisionDoc, t));
+console.log(`# collisions: ${demoMarkers.length} markers on the demo, ${stressMarkers.length} on the stress scene; frame heap growth ${Math.max(0, collisionGrowth - loopOnly)} bytes over 10000 frames`);
