@@ -8,7 +8,6 @@ import { contactBetween, contactGap, type ContactGeometry } from '../../src/engi
 import { boxProxy, proxyMesh, type ProxyMesh } from '../../src/engine/collision/proxy';
 import { contactMarkers } from '../../src/engine/collision/sweep';
 import { CollisionWorld } from '../../src/engine/collision/world';
-import { evaluate } from '../../src/engine/evaluate';
 import { LATTICE_FLOATS } from '../../src/engine/ffd';
 import type { Pose } from '../../src/engine/pose';
 import { mulberry32, uniform, type Random } from './helpers/random';
