@@ -11,6 +11,7 @@ import { Inspector } from './inspector/Inspector';
 import { LibraryPanel } from './library/LibraryPanel';
 import { Timeline } from './timeline/Timeline';
 import { watchSceneEnd } from './timeline/scene-end';
+import { watchContacts } from './collision/contact-sweeps';
 import { Viewport } from './viewport/Viewport';
 
 export function App() {
@@ -34,11 +35,13 @@ export function App() {
       void openSceneFile(file);
     };
     const stopWatching = watchSceneEnd();
+    const stopContacts = watchContacts();
     window.addEventListener('keydown', onKey);
     window.addEventListener('dragover', onDragOver);
     window.addEventListener('drop', onDrop);
     return () => {
       stopWatching();
+      stopContacts();
       window.removeEventListener('keydown', onKey);
       window.removeEventListener('dragover', onDragOver);
       window.removeEventListener('drop', onDrop);

@@ -1,7 +1,7 @@
 // The selected object: its name (committed on Enter or blur), its colour and its model.
 import { useId, useRef, useState } from 'react';
 import { MAX_COORDINATE, type SceneObject, type Vec3 } from '../../engine/schema';
-import { setObjectsHidden, setObjectTransform, type RestPose } from '../../store/object-edits';
+import { setObjectsCollider, setObjectsHidden, setObjectTransform, type RestPose } from '../../store/object-edits';
 import { useUi } from '../../store/ui-store';
 import { duplicateSelectedObjects, removeSelectedObjects } from '../timeline/commands';
 import { renameObject, setObjectColor } from '../../store/scene-edits';
@@ -114,6 +114,12 @@ export function ObjectSection({ object }: { object: SceneObject }) {
           checked={object.hidden}
           onChange={(hidden) => useScene.getState().apply((doc) => setObjectsHidden(doc, [object.id], hidden), hidden ? 'hide object' : 'show object')}
         />
+        <CheckboxField
+          label="Collider"
+          checked={object.collider}
+          onChange={(collider) => useScene.getState().apply((doc) => setObjectsCollider(doc, [object.id], collider), collider ? 'make collider' : 'make not a collider')}
+        />
+        <p className="hint">A collider gets event markers on the timeline where it touches another collider.</p>
         <div className="object-actions">
           <button type="button" onClick={() => { useUi.getState().selectObject(object.id); duplicateSelectedObjects(); }} title="Duplicate, with its clips (Ctrl+D)">Duplicate</button>
           <button type="button" onClick={() => { useUi.getState().selectObject(object.id); removeSelectedObjects(); }} title="Remove, with its tracks (Delete)">Remove</button>

@@ -8,6 +8,7 @@ import type { Clip, Track } from '../../engine/schema';
 import { moveClips, trimClip } from '../../store/edits';
 import { usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
+import { markerTimes } from '../../store/contacts';
 import { snapCandidates, snapSpan, snapTime } from '../../store/snap';
 import { useUi } from '../../store/ui-store';
 import { SNAP_PX, TRIM_HANDLE_PX } from './geometry';
@@ -30,6 +31,8 @@ interface DragState {
   start: number;
   duration: number;
   moved: boolean;
+  /** Event marker times when the drag began: a dragged squash moves the contacts it pauses at. */
+  markers: number[];
 }
 
 export function clipLabel(track: Track, clip: Clip): string {
@@ -63,7 +66,7 @@ export const ClipView = memo(function ClipView({ track, clip, zoom, selected }: 
     const mode = edgeAt(offset, width);
     const selectedIds = useUi.getState().selectedClipIds;
     const clipIds = mode === 'move' && selectedIds.includes(clip.id) ? selectedIds : [clip.id];
-    drag.current = { mode, pointerX: event.clientX, clipIds, start: clip.start, duration: clip.duration, moved: false };
+    drag.current = { mode, pointerX: event.clientX, clipIds, start: clip.start, duration: clip.duration, moved: false, markers: markerTimes() };
     event.currentTarget.setPointerCapture(event.pointerId);
     useScene.getState().beginGesture(mode === 'move' ? (clipIds.length > 1 ? 'move clips' : 'move clip') : 'trim clip');
   };
@@ -78,7 +81,7 @@ export const ClipView = memo(function ClipView({ track, clip, zoom, selected }: 
     const base = scene.gestureBase ?? scene.doc;
     const { fps } = base.settings;
     const snapping = !event.altKey;
-    const candidates = snapping ? snapCandidates(base, new Set(state.clipIds), usePlayback.getState().time) : [];
+    const candidates = snapping ? snapCandidates(base, new Set(state.clipIds), usePlayback.getState().time, state.markers) : [];
     const threshold = snapping ? SNAP_PX / zoom : 0;
     const raw = dx / zoom;
     if (state.mode === 'move') {

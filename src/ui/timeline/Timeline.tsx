@@ -6,6 +6,7 @@ import { effectModule } from '../../engine/registry';
 import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';
 import { TAIL_SECONDS, HEADER_WIDTH } from './geometry';
+import { ContactMarkers } from './ContactMarkers';
 import { Playhead } from './Playhead';
 import { RowHeader } from './RowHeader';
 import { timelineRows } from './rows';
@@ -113,6 +114,7 @@ export function Timeline() {
                 <div className="tl-row object-row" data-drop-row={row.id} data-target-kind={row.target.kind}>
                   <RowHeader row={row} collapsed={isCollapsed} selected={row.target.kind === 'object' && selectedObjectIds.includes(row.id)} />
                   <div className="tl-lane summary" data-lane>
+                    {row.target.kind === 'object' && <ContactMarkers objectId={row.id} zoom={zoom} />}
                     {isCollapsed &&
                       row.tracks.flatMap((track) =>
                         track.clips.map((clip) => (

@@ -8,6 +8,7 @@ import { advancePlayhead, usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
 import { useStoreSubscription } from '../hooks/useStoreSubscription';
 import { recordFrameDrawn, recordFrameStart } from './frame-probe';
+import { checkLiveContacts } from './live-contacts';
 import type { MeshRegistry } from './mesh-registry';
 
 const MAX_FRAME_STEP = 0.1;
@@ -25,7 +26,9 @@ export function PoseDriver({ registry }: { registry: MeshRegistry }) {
     // The clock runs while idle; the first frame of playback must not jump by the idle time.
     if (playing) advancePlayhead(wasPlaying.current ? Math.min(delta, MAX_FRAME_STEP) : 0, doc.settings.duration);
     wasPlaying.current = playing;
-    registry.applyPoses(evaluate(doc, usePlayback.getState().time));
+    const poses = evaluate(doc, usePlayback.getState().time);
+    registry.applyPoses(poses);
+    checkLiveContacts(doc, poses);
     if (playing) invalidate();
   }, -1);
   // After r3f's own render (priority 1 takes over rendering, so render here explicitly).

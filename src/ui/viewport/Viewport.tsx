@@ -1,5 +1,5 @@
 import { Canvas } from '@react-three/fiber';
-import { Suspense, useEffect, useState } from 'react';
+import { Suspense, useEffect, useRef, useState } from 'react';
 import { useScene } from '../../store/scene-store';
 import { useUi, type GizmoMode } from '../../store/ui-store';
 import { TransformGizmo, gizmoEngaged } from './TransformGizmo';
@@ -11,6 +11,7 @@ import { ObjectMesh } from './ObjectMesh';
 import { OrbitCamera } from './OrbitCamera';
 import { PathLayer } from './PathLayer';
 import { PoseDriver } from './PoseDriver';
+import { ContactArrows } from './ContactArrows';
 
 export function Viewport() {
   const objects = useScene((state) => state.doc.objects);
@@ -18,6 +19,7 @@ export function Viewport() {
   const [registry] = useState(() => new MeshRegistry());
   const selected = objects.find((o) => o.id === selectedId);
   const mode = useUi((state) => state.gizmoMode);
+  const contactReadout = useRef<HTMLDivElement>(null);
   useEffect(() => {
     const modes: Record<string, GizmoMode> = { w: 'translate', e: 'rotate', r: 'scale' };
     const onKey = (event: KeyboardEvent) => {
@@ -66,8 +68,10 @@ export function Viewport() {
         <PathLayer />
         {selected && !selected.hidden && <TransformGizmo key={selected.id} object={selected} />}
         <PoseDriver registry={registry} />
+        <ContactArrows readout={contactReadout} />
         <OrbitCamera />
       </Canvas>
+      <div className="contact-readout" ref={contactReadout} data-testid="live-contacts" />
       {selected && !selected.hidden && (
         <div className="gizmo-modes" role="toolbar" aria-label="Gizmo">
           {(['translate', 'rotate', 'scale'] as const).map((m, i) => (

@@ -1,0 +1,52 @@
+// Keeps the event markers up to date with the document: each new document is sent to the sweep
+// worker, and its markers are cached per document (an undo finds its markers at once). While a
+// sweep runs, the timeline keeps showing the last markers.
+import type { ContactMarker } from '../../engine/collision/sweep';
+import type { SceneDoc } from '../../engine/schema';
+import { useContacts } from '../../store/contacts';
+import { useScene } from '../../store/scene-store';
+import type { SweepReply, SweepRequest } from './sweep-protocol';
+
+const cache = new WeakMap<SceneDoc, ContactMarker[]>();
+
+export function watchContacts(): () => void {
+  const worker = new Worker(new URL('./sweep.worker.ts', import.meta.url), { type: 'module' });
+  const requested = new Map<number, SceneDoc>();
+  let nextId = 0;
+
+  const show = (doc: SceneDoc) => {
+    const markers = cache.get(doc);
+    if (markers) useContacts.setState({ markers, sweptDoc: doc, sweeping: false, error: null });
+    return markers !== undefined;
+  };
+  const request = (doc: SceneDoc) => {
+    if (show(doc)) return;
+    const id = nextId++;
+    requested.set(id, doc);
+    worker.postMessage({ id, doc } satisfies SweepRequest);
+    useContacts.setState({ sweeping: true });
+  };
+  worker.onmessage = (event: MessageEvent<SweepReply>) => {
+    const reply = event.data;
+    const doc = requested.get(reply.id);
+    // Older requests were cancelled by this one's arrival.
+    for (const id of requested.keys()) if (id <= reply.id) requested.delete(id);
+    if (!doc) return;
+    if ('error' in reply) {
+      if (useScene.getState().doc === doc) useContacts.setState({ sweeping: false, error: reply.error });
+      return;
+    }
+    cache.set(doc, reply.markers);
+    if (useScene.getState().doc === doc) show(doc);
+  };
+  worker.onerror = (event) => useContacts.setState({ sweeping: false, error: event.message || 'the contact sweep stopped' });
+
+  request(useScene.getState().doc);
+  const stop = useScene.subscribe((state, previous) => {
+    if (state.doc !== previous.doc) request(state.doc);
+  });
+  return () => {
+    stop();
+    worker.terminate();
+  };
+}

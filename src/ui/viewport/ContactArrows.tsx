@@ -1,0 +1,75 @@
+// Draws the contacts of the frame on screen (paper §4.1: "collision point, and collision direction
+// (normal)"): a dot at each contact point and an arrow along its normal, out of the first object
+// of the pair into the second (into the selected marker's object, when one is selected), drawn
+// over the models. A pool of meshes placed each frame; no allocation, no React render per frame.
+// The readout beside the canvas names who touches whom, rewritten only when that changes.
+import { useFrame } from '@react-three/fiber';
+import { useEffect, useMemo, type RefObject } from 'react';
+import { ConeGeometry, CylinderGeometry, Group, Mesh, MeshBasicMaterial, SphereGeometry, Vector3 } from 'three';
+import { useContacts } from '../../store/contacts';
+import { useScene } from '../../store/scene-store';
+import { liveContacts } from './live-contacts';
+
+const MAX_SHOWN = 8;
+const ARROW_LENGTH = 0.7;
+const noRaycast = () => null;
+const up = new Vector3(0, 1, 0);
+const direction = new Vector3();
+
+function makeArrows() {
+  // Magenta: apart from the scene's colours and from the pixel classes the e2e tests read.
+  const material = new MeshBasicMaterial({ color: '#e021c4', depthTest: false, transparent: true });
+  const dot = new SphereGeometry(0.06, 12, 8);
+  const shaft = new CylinderGeometry(0.022, 0.022, ARROW_LENGTH * 0.75, 8).translate(0, ARROW_LENGTH * 0.375, 0);
+  const head = new ConeGeometry(0.07, ARROW_LENGTH * 0.25, 12).translate(0, ARROW_LENGTH * 0.875, 0);
+  const arrows = Array.from({ length: MAX_SHOWN }, () => {
+    const group = new Group();
+    for (const geometry of [dot, shaft, head]) {
+      const mesh = new Mesh(geometry, material);
+      mesh.raycast = noRaycast;
+      mesh.renderOrder = 20;
+      group.add(mesh);
+    }
+    group.visible = false;
+    return group;
+  });
+  const root = new Group();
+  root.add(...arrows);
+  return { root, arrows, dispose: () => [material, dot, shaft, head].forEach((d) => d.dispose()) };
+}
+
+export function ContactArrows({ readout }: { readout: RefObject<HTMLDivElement | null> }) {
+  const { root, arrows, dispose } = useMemo(makeArrows, []);
+  useEffect(() => dispose, [dispose]);
+  const shown = useMemo(() => ({ signature: -1 }), []);
+
+  useFrame(() => {
+    const count = liveContacts.contactCount;
+    const selected = useContacts.getState().selected;
+    const objects = useScene.getState().doc.objects;
+    let signature = count;
+    for (let i = 0; i < MAX_SHOWN; i++) {
+      const arrow = arrows[i]!;
+      arrow.visible = i < count;
+      if (i >= count) continue;
+      const contact = liveContacts.contact(i);
+      signature = (signature * 31 + contact.a * 7919 + contact.b) | 0;
+      // The stored normal points from b into a: into a only when a is the selected marker's object.
+      const intoA = selected !== null && objects[contact.a]?.id === selected.objectId;
+      direction.copy(contact.normal).multiplyScalar(intoA ? 1 : -1);
+      arrow.position.copy(contact.point);
+      arrow.quaternion.setFromUnitVectors(up, direction);
+    }
+    if (signature !== shown.signature && readout.current) {
+      shown.signature = signature;
+      const names: string[] = [];
+      for (let i = 0; i < count; i++) {
+        const contact = liveContacts.contact(i);
+        names.push(`${objects[contact.a]?.name ?? '?'} – ${objects[contact.b]?.name ?? '?'}`);
+      }
+      readout.current.textContent = count ? `Touching: ${names.join(', ')}` : '';
+    }
+  }, 0);
+
+  return <primitive object={root} />;
+}

@@ -1,0 +1,13 @@
+// paper §4.1 "detects collisions between objects when the timeline is being played": the contacts
+// of the frame on screen, checked on the main thread from the poses the viewport just drew (the
+// sweep worker finds the same at every frame; tests/unit/collisions.test.ts checks they agree).
+import { CollisionWorld } from '../../engine/collision/world';
+import type { Pose } from '../../engine/pose';
+import type { SceneDoc } from '../../engine/schema';
+
+export const liveContacts = new CollisionWorld();
+
+export function checkLiveContacts(doc: SceneDoc, poses: readonly Pose[]): void {
+  liveContacts.sync(doc);
+  liveContacts.step(poses);
+}
