@@ -3,8 +3,8 @@
 import type { Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 
-/** red: the ball; blue: the fish; amber: the lattice cage of the selected object; yellow: the duck demo's duck. */
-export type ColourClass = 'red' | 'blue' | 'amber' | 'yellow';
+/** red: the ball; blue: the fish; amber: the lattice cage of the selected object; yellow: the duck demo's duck; magenta: contact arrows. */
+export type ColourClass = 'red' | 'blue' | 'amber' | 'yellow' | 'magenta';
 
 export interface Blob2D {
   count: number;
@@ -45,6 +45,7 @@ export async function findColour(page: Page, colour: ColourClass): Promise<Blob2
           wanted === 'red' ? r > 110 && r > 2 * g && r > 2 * b
           : wanted === 'blue' ? b > 110 && b > r + 50 && b > g + 20
           : wanted === 'yellow' ? r > 90 && g > 0.72 * r && g < 1.05 * r && b < 0.5 * g
+          : wanted === 'magenta' ? r > 150 && b > 120 && g < 90
           : r > 200 && g > 120 && g < 190 && b < 90;
         if (!match) continue;
         count++; sx += x; sy += y;

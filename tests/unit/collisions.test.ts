@@ -230,6 +230,31 @@ describe('the timeline sweep', () => {
     expect(first / FPS).toBeLessThan(1.45 + 1e-9);
   });
 
+  it('sees a bounce that only touches the floor between two frames, whatever the frames’ phase', () => {
+    // The path's low vertices put the ball's bottom exactly on the floor: it touches at one instant.
+    const touching = BOUNCE.map(([x, y, z]) => [x, y === 0.3 ? 0.5 : y, z]);
+    for (const shift of [0, 0.007, 0.013, 0.02, 0.027]) {
+      const doc = restore(rawScene({
+        settings: { fps: FPS, duration: DURATION + 0.1 },
+        objects: [object('floor', 'floor'), object('ball', 'ball', { position: BOUNCE[0] })],
+        paths: [{ id: 'p', name: 'Bounce', points: touching, smoothness: 0 }],
+        tracks: [track('move', 'motionPath', 'ball', [linearClip('m', shift, DURATION, { pathId: 'p' })])],
+      }));
+      expect(contactMarkers(doc).map((m) => m.b), `shifted by ${shift} s`).toEqual(['ball', 'ball', 'ball']);
+    }
+  });
+
+  it('does not take a fast ball gliding past a wall, nearer than it travels in half a frame, for a contact', () => {
+    // 6 units a second along x, 5 cm beside a wall's face (the gap is 2 cm; half a frame is 10 cm of travel).
+    const doc = restore(rawScene({
+      settings: { fps: FPS, duration: 1 },
+      objects: [object('ball', 'ball', { position: [-3, 2, 0] }), object('wall', 'box', { position: [0, 2, 0.5 + 0.45 + 0.05] })],
+      paths: [{ id: 'p', name: 'Pass', points: [[-3, 2, 0], [3, 2, 0]], smoothness: 0 }],
+      tracks: [track('move', 'motionPath', 'ball', [linearClip('m', 0, 1, { pathId: 'p' })])],
+    }));
+    expect(contactMarkers(doc)).toEqual([]);
+  });
+
   it('leaves out objects that are not colliders, and hidden ones', () => {
     expect(contactMarkers(bounceScene([], { collider: false }))).toEqual([]);
     expect(contactMarkers(bounceScene([], { hidden: true }))).toEqual([]);

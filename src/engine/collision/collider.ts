@@ -28,6 +28,9 @@ export class Collider {
   readonly worldBox = new Box3();
   /** The largest axis scale of the world matrix: model-space lengths times this bound world ones. */
   maxScale = 1;
+  /** World velocity at this frame (the motion path's, from its curve at t), and its length. */
+  readonly velocity = new Vector3();
+  speed = 0;
   /** Incremented whenever the collider moved or changed shape, so unchanged pairs can be skipped. */
   version = 0;
   /** How much of the lattice the proxy shows after clamping (1 = all of it). */
@@ -58,8 +61,11 @@ export class Collider {
     for (let t = 0; t < this.restArea.length; t++) this.restArea[t] = triangleArea(this.rest, index, t);
   }
 
-  /** Takes the object's pose at this frame; returns whether the collider moved or changed shape. */
-  update(pose: Pose): boolean {
+  /** Takes the object's pose and velocity at this frame; returns whether the collider moved or changed shape. */
+  update(pose: Pose, velocity?: Vector3): boolean {
+    if (velocity) this.velocity.copy(velocity);
+    else this.velocity.set(0, 0, 0);
+    this.speed = this.velocity.length();
     let changed = this.fresh;
     const latticeChanged = this.fresh || !sameValues(this.lattice, pose.lattice);
     if (latticeChanged) {

@@ -12,10 +12,15 @@ import type { Collider } from './collider';
 export const CONTACT_GAP_SHARE = 0.02;
 
 const extent = (box: Box3) => Math.max(box.max.x - box.min.x, box.max.y - box.min.y, box.max.z - box.min.z);
-/** The world distance within which a and b touch. */
+/** The world distance within which a and b touch when neither moves. */
 export const contactGap = (a: Collider, b: Collider) => CONTACT_GAP_SHARE * Math.min(extent(a.worldBox), extent(b.worldBox));
-/** An upper bound of contactGap(c, anything). */
-export const maxContactGap = (c: Collider) => CONTACT_GAP_SHARE * extent(c.worldBox);
+/**
+ * The farthest apart a and b can be and still touch within half a frame of `halfFrame` seconds:
+ * the gap, plus how far their speeds could close it.
+ */
+export const contactReach = (a: Collider, b: Collider, halfFrame: number) => contactGap(a, b) + (a.speed + b.speed) * halfFrame;
+/** An upper bound of contactReach(c, anything) for colliders no faster than `fastest`. */
+export const maxContactReach = (c: Collider, fastest: number, halfFrame: number) => CONTACT_GAP_SHARE * extent(c.worldBox) + (c.speed + fastest) * halfFrame;
 /** Enough intersecting triangle pairs to place a contact; the rest would only refine it. */
 const MAX_PAIRS = 256;
 
@@ -37,6 +42,8 @@ const pointSum = new Vector3();
 const normalSum = new Vector3();
 const faceNormal = new Vector3();
 const edge = new Vector3();
+const separation = new Vector3();
+const relative = new Vector3();
 const onA: HitPointInfo = { point: new Vector3(), distance: 0, faceIndex: 0 };
 const onB: HitPointInfo = { point: new Vector3(), distance: 0, faceIndex: 0 };
 const face = new Triangle();
@@ -51,8 +58,13 @@ const collect = (t1: ExtendedTriangle, t2: ExtendedTriangle): boolean => {
 };
 const castCallbacks = { intersectsTriangles: collect };
 
-/** Whether a and b touch; if so writes where and which way to `out`. */
-export function contactBetween(a: Collider, b: Collider, out: ContactGeometry): boolean {
+/**
+ * Whether a and b touch in a frame: overlap, or come within the gap at some moment within
+ * `halfFrame` seconds of it (by their velocities along the line between their nearest points,
+ * so a ball that touches the floor between two frames is seen at the nearer one, and one that
+ * glides past a wall is not). If so, writes where and which way to `out`.
+ */
+export function contactBetween(a: Collider, b: Collider, out: ContactGeometry, halfFrame = 0): boolean {
   bToA.multiplyMatrices(a.inverse, b.matrix);
   pointSum.set(0, 0, 0);
   normalSum.set(0, 0, 0);
@@ -67,13 +79,18 @@ export function contactBetween(a: Collider, b: Collider, out: ContactGeometry): 
     out.penetrating = true;
     return true;
   }
-  // Not overlapping: within the gap? (A distance query always gets a maxThreshold: an unbounded
-  // one would search the whole of both proxies on every near miss.)
-  const gap = contactGap(a, b) / a.maxScale;
+  // Not overlapping: near enough? (A distance query always gets a maxThreshold: an unbounded one
+  // would search the whole of both proxies on every near miss.)
+  const reach = contactReach(a, b, halfFrame) / a.maxScale;
   // It may report a triangle beyond the threshold whose leaf box was within it.
-  if (!a.bvh.closestPointToGeometry(b.geometry, bToA, onA, onB, 0, gap) || onA.distance > gap) return false;
+  if (!a.bvh.closestPointToGeometry(b.geometry, bToA, onA, onB, 0, reach) || onA.distance > reach) return false;
   onB.point.applyMatrix4(b.matrix);
-  out.point.copy(onA.point).applyMatrix4(a.matrix).add(onB.point).multiplyScalar(0.5);
+  onA.point.applyMatrix4(a.matrix);
+  separation.subVectors(onA.point, onB.point);
+  const distance = separation.length();
+  const closing = distance > 0 ? Math.abs(relative.subVectors(a.velocity, b.velocity).dot(separation)) / distance : 0;
+  if (distance > contactGap(a, b) + closing * halfFrame) return false;
+  out.point.copy(onA.point).add(onB.point).multiplyScalar(0.5);
   out.normal.copy(areaNormal(faceOf(b, onB.faceIndex))).applyMatrix3(b.normalMatrix);
   normalSum.copy(areaNormal(faceOf(a, onA.faceIndex))).applyMatrix3(a.normalMatrix);
   out.normal.sub(normalSum).normalize();

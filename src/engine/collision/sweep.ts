@@ -50,7 +50,7 @@ export function* sweepContacts(doc: SceneDoc, slice = 30, world = new CollisionW
   };
   world.sync(doc);
   for (let frame = 0; frame <= last; frame++) {
-    const count = world.step(evaluate(doc, frame / fps));
+    const count = world.step(doc, evaluate(doc, frame / fps));
     for (let i = 0; i < count; i++) {
       const contact = world.contact(i);
       const key = contact.a * ids.length + contact.b;

@@ -4,12 +4,12 @@
 // and only when one of the two changed since the pair was last tested. Steady-state frames
 // allocate nothing.
 import { Vector3 } from 'three';
-import { evaluate } from '../evaluate';
+import { compiledSceneOf, evaluate } from '../evaluate';
 import { objectBox } from '../model-box';
 import type { Pose } from '../pose';
 import type { SceneDoc, SceneObject } from '../schema';
 import { Collider } from './collider';
-import { contactBetween, contactGap, maxContactGap, type ContactGeometry } from './narrow-phase';
+import { contactBetween, contactReach, maxContactReach, type ContactGeometry } from './narrow-phase';
 import { proxyMesh } from './proxy';
 
 export interface Contact extends ContactGeometry {
@@ -57,24 +57,33 @@ export class CollisionWorld {
   }
 
   /**
-   * Updates the colliders from poses (in document order) and finds this frame's contacts; returns
-   * how many there are, read with contact(i) until the next step.
+   * Updates the colliders from the poses evaluate(doc, t) returned (and the velocities it found),
+   * and finds this frame's contacts; returns how many there are, read with contact(i) until the
+   * next step. A frame is 1 / fps long: its contacts are those within half a frame of t.
    */
-  step(poses: readonly Pose[]): number {
+  step(doc: SceneDoc, poses: readonly Pose[]): number {
+    this.sync(doc);
+    const frames = compiledSceneOf(doc).frames;
     const colliders = this.colliders;
-    for (let c = 0; c < colliders.length; c++) colliders[c]!.update(poses[colliders[c]!.objectIndex]!);
+    let fastest = 0;
+    for (let c = 0; c < colliders.length; c++) {
+      const collider = colliders[c]!;
+      collider.update(poses[collider.objectIndex]!, frames[collider.objectIndex]!.motion.velocity);
+      if (collider.speed > fastest) fastest = collider.speed;
+    }
+    const halfFrame = 0.5 / doc.settings.fps;
     this.sortByMinX();
     this.count = 0;
     const order = this.order;
     for (let i = 0; i < order.length; i++) {
       const first = colliders[order[i]!]!;
-      const reach = first.worldBox.max.x + maxContactGap(first);
+      const reach = first.worldBox.max.x + maxContactReach(first, fastest, halfFrame);
       for (let j = i + 1; j < order.length; j++) {
         const second = colliders[order[j]!]!;
         if (second.worldBox.min.x > reach) break;
-        if (!boxesNear(first, second)) continue;
-        if (first.objectIndex < second.objectIndex) this.testPair(first, second);
-        else this.testPair(second, first);
+        if (!boxesNear(first, second, halfFrame)) continue;
+        if (first.objectIndex < second.objectIndex) this.testPair(first, second, halfFrame);
+        else this.testPair(second, first, halfFrame);
       }
     }
     return this.count;
@@ -92,10 +101,10 @@ export class CollisionWorld {
   /** Evaluates the document at t and finds the contacts then: the live check of one frame. */
   stepAt(doc: SceneDoc, t: number): number {
     this.sync(doc);
-    return this.step(evaluate(doc, t));
+    return this.step(doc, evaluate(doc, t));
   }
 
-  private testPair(a: Collider, b: Collider): void {
+  private testPair(a: Collider, b: Collider, halfFrame: number): void {
     const key = a.objectIndex * this.objectCount + b.objectIndex;
     let state = this.pairs.get(key);
     if (!state) {
@@ -103,7 +112,7 @@ export class CollisionWorld {
       this.pairs.set(key, state);
     }
     if (state.versionA !== a.version || state.versionB !== b.version) {
-      state.touching = contactBetween(a, b, state.contact);
+      state.touching = contactBetween(a, b, state.contact, halfFrame);
       state.versionA = a.version;
       state.versionB = b.version;
     }
@@ -138,7 +147,7 @@ export class CollisionWorld {
   }
 }
 
-function boxesNear(a: Collider, b: Collider): boolean {
-  const p = a.worldBox, q = b.worldBox, gap = contactGap(a, b);
+function boxesNear(a: Collider, b: Collider, halfFrame: number): boolean {
+  const p = a.worldBox, q = b.worldBox, gap = contactReach(a, b, halfFrame);
   return p.min.x <= q.max.x + gap && q.min.x <= p.max.x + gap && p.min.y <= q.max.y + gap && q.min.y <= p.max.y + gap && p.min.z <= q.max.z + gap && q.min.z <= p.max.z + gap;
 }

@@ -11,7 +11,7 @@ import { useDismiss } from '../useDismiss';
 import { addSquashAtMarker, goToMarker } from './marker-commands';
 
 const HOVER_GRACE_MS = 200;
-const vector = (v: Vec3) => `(${v.map((x) => x.toFixed(2)).join(', ')})`;
+const vector = (v: Vec3) => `(${v.map((x) => (Math.abs(x) < 0.005 ? 0 : x).toFixed(2)).join(', ')})`;
 
 export const ContactMarkers = memo(function ContactMarkers({ objectId, zoom }: { objectId: string; zoom: number }) {
   const markers = useContacts((state) => state.markers);

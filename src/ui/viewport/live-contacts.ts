@@ -8,6 +8,5 @@ import type { SceneDoc } from '../../engine/schema';
 export const liveContacts = new CollisionWorld();
 
 export function checkLiveContacts(doc: SceneDoc, poses: readonly Pose[]): void {
-  liveContacts.sync(doc);
-  liveContacts.step(poses);
+  liveContacts.step(doc, poses);
 }
