@@ -23,7 +23,7 @@ export interface ContactAt {
   normal: Vec3;
 }
 
-export type SquashResult = { doc: SceneDoc; clipIds: string[]; error: null } | { doc: SceneDoc; clipIds: []; error: string };
+export type SquashResult = { doc: SceneDoc; clipIds: string[]; error: null } | { doc: SceneDoc; clipIds: string[]; error: string };
 
 const fail = (doc: SceneDoc, error: string): SquashResult => ({ doc, clipIds: [], error });
 const round3 = (value: number) => Math.round(value * 1000) / 1000 + 0;
