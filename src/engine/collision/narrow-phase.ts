@@ -32,7 +32,7 @@ export interface ContactGeometry {
    * triangles' areas (a floor's flat face outweighs a ball's facets).
    */
   normal: Vector3;
-  /** Whether the proxies overlap (else they are within CONTACT_GAP). */
+  /** Whether the proxies overlap (else they are near enough: see contactBetween). */
   penetrating: boolean;
 }
 

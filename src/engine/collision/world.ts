@@ -2,7 +2,7 @@
 // along x (sort and sweep; the order barely changes from frame to frame, so an insertion sort);
 // narrow phase (narrow-phase.ts) only for pairs whose boxes, widened by the contact gap, overlap,
 // and only when one of the two changed since the pair was last tested. Steady-state frames
-// allocate nothing.
+// allocate nothing of their own (three-mesh-bvh's refit and queries make a few small objects).
 import { Vector3 } from 'three';
 import { compiledSceneOf, evaluate } from '../evaluate';
 import { objectBox } from '../model-box';
