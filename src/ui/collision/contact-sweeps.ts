@@ -5,6 +5,7 @@ import type { ContactMarker } from '../../engine/collision/sweep';
 import type { SceneDoc } from '../../engine/schema';
 import { useContacts } from '../../store/contacts';
 import { useScene } from '../../store/scene-store';
+import { useUi } from '../../store/ui-store';
 import type { SweepReply, SweepRequest } from './sweep-protocol';
 
 const cache = new WeakMap<SceneDoc, ContactMarker[]>();
@@ -14,6 +15,10 @@ export function watchContacts(): () => void {
   const requested = new Map<number, SceneDoc>();
   let nextId = 0;
 
+  const failed = (error: string) => {
+    useContacts.setState({ sweeping: false, error });
+    useUi.getState().setStatus(`Contacts could not be found: ${error}`);
+  };
   const show = (doc: SceneDoc) => {
     const markers = cache.get(doc);
     if (markers) useContacts.setState({ markers, sweptDoc: doc, sweeping: false, error: null });
@@ -33,13 +38,13 @@ export function watchContacts(): () => void {
     for (const id of requested.keys()) if (id <= reply.id) requested.delete(id);
     if (!doc) return;
     if ('error' in reply) {
-      if (useScene.getState().doc === doc) useContacts.setState({ sweeping: false, error: reply.error });
+      if (useScene.getState().doc === doc) failed(reply.error);
       return;
     }
     cache.set(doc, reply.markers);
     if (useScene.getState().doc === doc) show(doc);
   };
-  worker.onerror = (event) => useContacts.setState({ sweeping: false, error: event.message || 'the contact sweep stopped' });
+  worker.onerror = (event) => failed(event.message || 'the contact sweep stopped');
 
   request(useScene.getState().doc);
   const stop = useScene.subscribe((state, previous) => {

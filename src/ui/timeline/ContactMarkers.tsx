@@ -11,15 +11,19 @@ import { useDismiss } from '../useDismiss';
 import { addSquashAtMarker, goToMarker } from './marker-commands';
 
 const HOVER_GRACE_MS = 200;
+/** Room the details need below a marker (px), about their height. */
+const DETAILS_HEIGHT = 120;
 const vector = (v: Vec3) => `(${v.map((x) => (Math.abs(x) < 0.005 ? 0 : x).toFixed(2)).join(', ')})`;
 
 export const ContactMarkers = memo(function ContactMarkers({ objectId, zoom }: { objectId: string; zoom: number }) {
   const markers = useContacts((state) => state.markers);
+  // While a newer document is being swept, the markers shown are the last ones: drawn faded.
+  const stale = useContacts((state) => state.sweeping);
   const mine = useMemo(() => markers.filter((m) => m.a === objectId || m.b === objectId), [markers, objectId]);
   return (
     <>
       {mine.map((marker) => (
-        <MarkerView key={marker.id} marker={marker} objectId={objectId} zoom={zoom} />
+        <MarkerView key={marker.id} marker={marker} objectId={objectId} zoom={zoom} stale={stale} />
       ))}
     </>
   );
@@ -30,7 +34,7 @@ function frames(marker: ContactMarker): string {
   return `Frames ${marker.startFrame}–${marker.endFrame} (${marker.start.toFixed(2)}–${marker.end.toFixed(2)} s)`;
 }
 
-function MarkerView({ marker, objectId, zoom }: { marker: ContactMarker; objectId: string; zoom: number }) {
+function MarkerView({ marker, objectId, zoom, stale }: { marker: ContactMarker; objectId: string; zoom: number; stale: boolean }) {
   const { otherId, normal } = markerFrom(marker, objectId);
   const otherName = useScene((state) => state.doc.objects.find((o) => o.id === otherId)?.name ?? otherId);
   const selected = useContacts((state) => state.selected?.markerId === marker.id && state.selected.objectId === objectId);
@@ -68,11 +72,11 @@ function MarkerView({ marker, objectId, zoom }: { marker: ContactMarker; objectI
   const rect = (hovered || selected) && button.current ? button.current.getBoundingClientRect() : null;
   return (
     <>
-      <div className="contact-span" style={{ left: marker.start * zoom, width: (marker.end - marker.start) * zoom }} aria-hidden="true" />
+      <div className={`contact-span${stale ? ' stale' : ''}`} style={{ left: marker.start * zoom, width: (marker.end - marker.start) * zoom }} aria-hidden="true" />
       <button
         ref={button}
         type="button"
-        className={`contact-marker${selected ? ' selected' : ''}`}
+        className={`contact-marker${selected ? ' selected' : ''}${stale ? ' stale' : ''}`}
         style={{ left: marker.start * zoom }}
         aria-label={label}
         aria-pressed={selected}
@@ -94,11 +98,13 @@ function MarkerView({ marker, objectId, zoom }: { marker: ContactMarker; objectI
             ref={details}
             role="tooltip"
             className="contact-details"
-            style={{ left: rect.left + rect.width / 2, top: rect.bottom + 4 }}
+            // Below the marker, or above it when the window has no room below.
+            style={rect.bottom + DETAILS_HEIGHT < window.innerHeight ? { left: rect.left + rect.width / 2, top: rect.bottom + 4 } : { left: rect.left + rect.width / 2, bottom: window.innerHeight - rect.top + 4 }}
             onPointerEnter={enter}
             onPointerLeave={leave}
           >
             <strong>Contact with {otherName}</strong>
+            {stale && <em>Finding contacts again after your edit…</em>}
             <span>{frames(marker)}</span>
             <span>Point {vector(marker.point)}</span>
             <span title="Pointing from the other object into this one">Normal {vector(normal)}</span>

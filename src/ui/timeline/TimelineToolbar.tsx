@@ -1,5 +1,4 @@
 import { setSceneDuration, MAX_SCENE_SECONDS } from '../../store/scene-edits';
-import { useContacts } from '../../store/contacts';
 import { usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
 import { MAX_ZOOM, MIN_ZOOM, useUi } from '../../store/ui-store';
@@ -26,14 +25,6 @@ function DurationField() {
       {error && <span role="alert" className="field-error">{error}</span>}
     </label>
   );
-}
-
-/** Whether the event markers are being found again after an edit, or why they could not be. */
-function SweepStatus() {
-  const sweeping = useContacts((state) => state.sweeping);
-  const error = useContacts((state) => state.error);
-  if (error) return <span className="tl-sweep" role="alert">Contacts could not be found: {error}</span>;
-  return sweeping ? <span className="tl-sweep">Finding contacts…</span> : null;
 }
 
 export function TimelineToolbar() {
@@ -63,7 +54,6 @@ export function TimelineToolbar() {
       <button type="button" disabled={!hasClips} onClick={deleteSelectedClips} title="Delete (Del)">Delete</button>
       <button type="button" disabled={!canGroup} onClick={groupSelectedObjects} title="Group the selected objects (shift-click to select several)">Group</button>
       <span className="tl-status" role="status" aria-live="polite">{status}</span>
-      <SweepStatus />
       <label className="zoom">
         Zoom
         {/* Logarithmic, so each step of the slider zooms by the same factor. */}
