@@ -190,5 +190,21 @@ report('collision sweep stress', measure([() => contactMarkers(collisionDoc)], 1
 const liveWorld = new CollisionWorld();
 const collisionTime = frameTime(collisionDoc);
 report('collision frame stress', measure([(i) => liveWorld.stepAt(collisionDoc, collisionTime(i))], 20, 40, 60)[0]!);
-const collisionGrowth = heapGrowth((t) => liveWorld.stepAt(collisionDoc, t));
-console.log(`# collisions: ${demoMarkers.length} markers on the demo, ${stressMarkers.length} on the stress scene; frame heap growth ${Math.max(0, collisionGrowth - loopOnly)} bytes over 10000 frames`);
+/** Heap growth of the live check over 10,000 frames after a warm-up (times boxed up front, in a tagged array, so passing one allocates nothing). */
+function collisionFrameGrowth(world: CollisionWorld, doc: SceneDoc, frames = 10_000): number {
+  const gc = (globalThis as { gc?: () => void }).gc;
+  if (!gc) throw new Error('run the bench with node --expose-gc (npm run bench does)');
+  const times: unknown[] = [null];
+  for (let f = 0; f < doc.settings.duration * doc.settings.fps; f++) times.push(f / doc.settings.fps);
+  times.shift();
+  const run = (count: number) => {
+    for (let i = 0; i < count; i++) world.stepAt(doc, times[i % times.length] as number);
+  };
+  run(3000);
+  gc();
+  const before = process.memoryUsage().heapUsed;
+  run(frames);
+  return process.memoryUsage().heapUsed - before;
+}
+const collisionGrowth = collisionFrameGrowth(liveWorld, collisionDoc);
+console.log(`# collisions: ${demoMarkers.length} markers on the demo, ${stressMarkers.length} on the stress scene; collision frame stress heap growth ${collisionGrowth} bytes over 10000 frames`);
