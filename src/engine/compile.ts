@@ -1,6 +1,6 @@
 // Turns a SceneDoc into flat, pre-resolved data for per-frame evaluation: clusters resolved,
-// each clip's Animation curve built by its Effect (phase 0), every clip prepared by its Action
-// once per target object, tracks ordered by phase, and one reusable frame per object.
+// each clip's Animation curve built by its Effect (phase 0), each clip prepared by its Action (once
+// per target object, when it first acts), tracks ordered by phase, and one reusable frame per object.
 // Compiled once per document object (documents are immutable; an edit makes a new one).
 import { Euler, Quaternion, Vector3 } from 'three';
 import { trackCluster, type ResolvedCluster } from './cluster';
@@ -20,8 +20,13 @@ export type { Pose } from './pose';
 
 export interface CompiledClip extends ClipTiming {
   curve: PackedCurve;
-  /** What the Action prepared for this clip, one per target (in the track's targets order). */
-  prepared: unknown[];
+  /**
+   * What the Action prepared for this clip, one per target (in the track's targets order); null
+   * until the clip first acts, when `prepare` makes it. Preparing every clip up front would hold
+   * the page for seconds when a scene at the clip limit opens.
+   */
+  prepared: unknown[] | null;
+  prepare: () => unknown[];
 }
 
 export interface CompiledTrack {
@@ -42,7 +47,7 @@ export interface CompiledScene {
   /** Each clip's Animation curve after phase 0 (Effects' rules and rewrites), by clip id. */
   curves: Map<string, readonly CurvePoint[]>;
   objects: CompiledObject[];
-  /** In evaluation order: by phase (position, orientation, lattice), then document order. */
+  /** In evaluation order: by phase (position, orientation, lattice, shader), then document order. */
   tracks: CompiledTrack[];
   frames: ObjectFrame[];
   poses: Pose[];
@@ -111,16 +116,17 @@ export function compileScene(doc: SceneDoc): CompiledScene {
 
   const tracks: CompiledTrack[] = live.map(({ track, cluster, targets, sites }) => {
     const action = actionModule(cluster.action);
-    const clips = sites.map(({ clip, points }): CompiledClip => {
-      const params = actionParamsOf(track.stylization, cluster.action, clip.params);
-      return {
-        start: clip.start,
-        duration: clip.duration,
-        reverse: clip.direction === 'reverse',
-        curve: packCurve(points),
-        prepared: Array.from(targets, (o) => action.prepare(params, { box: objects[o]!.box, rotation: objects[o]!.baseQuaternion, path })),
-      };
-    });
+    const clips = sites.map(({ clip, points }): CompiledClip => ({
+      start: clip.start,
+      duration: clip.duration,
+      reverse: clip.direction === 'reverse',
+      curve: packCurve(points),
+      prepared: null,
+      prepare: () => {
+        const params = actionParamsOf(track.stylization, cluster.action, clip.params);
+        return Array.from(targets, (o) => action.prepare(params, { box: objects[o]!.box, rotation: objects[o]!.baseQuaternion, path }));
+      },
+    }));
     return { action, targets, clips, cursor: { index: 0 } };
   });
   // A stable sort: within a phase, document order (Rotate clips compose in track order).
@@ -131,8 +137,8 @@ export function compileScene(doc: SceneDoc): CompiledScene {
     position: new Vector3(),
     quaternion: new Quaternion(),
     scale: new Vector3(1, 1, 1),
-    lattice: new Float32Array(LATTICE_FLOATS),
-    trail: { direction: new Vector3(), length: 0 },
+    lattice: new Float64Array(LATTICE_FLOATS),
+    trail: { direction: new Vector3(), length: 0.5, appearance: null }, // length a fraction, so a double field; evaluate sets it
   }));
   const latticeTracks = new Int32Array(doc.objects.length);
   for (const track of tracks) if (track.action.phase === 'lattice') for (const o of track.targets) latticeTracks[o]!++;
@@ -141,7 +147,8 @@ export function compileScene(doc: SceneDoc): CompiledScene {
     box: object.box,
     baseQuaternion: object.baseQuaternion,
     baseScale: object.baseScale,
-    motion: { position: new Vector3(), velocity: new Vector3(), tangent: new Vector3(), path: null, progress: 0, clipStart: -Infinity },
+    // Numbers start as fractions so V8 stores the fields as doubles (evaluate resets them each frame).
+    motion: { position: new Vector3(), velocity: new Vector3(), tangent: new Vector3(), path: null, progress: 0.5, clipStart: -Infinity, curve: null, local: 0.5 },
     align: new Quaternion(),
     spin: new Quaternion(),
     lattice: new LatticeAccumulator(object.box, latticeTracks[o]!),

@@ -47,12 +47,15 @@ export function evaluate(doc: SceneDoc, t: number): readonly Pose[] {
     frame.pose.scale.copy(object.baseScale);
     frame.pose.trail.direction.set(0, 0, 0);
     frame.pose.trail.length = 0;
+    frame.pose.trail.appearance = null;
     motion.position.copy(object.basePosition);
     motion.velocity.set(0, 0, 0);
     motion.tangent.set(0, 0, 0);
     motion.path = null;
     motion.progress = 0;
     motion.clipStart = -Infinity;
+    motion.curve = null;
+    motion.local = 0;
     frame.align.identity();
     frame.spin.identity();
   }
@@ -64,8 +67,9 @@ export function evaluate(doc: SceneDoc, t: number): readonly Pose[] {
     sample.curve = clip.curve;
     sampleCurve(clip.curve, sample, track.action.usesProgressRate === true && sample.localRate !== 0);
     sample.progressRate *= sample.localRate;
+    const prepared = clip.prepared ?? (clip.prepared = clip.prepare());
     for (let n = 0; n < track.targets.length; n++) {
-      track.action.apply(clip.prepared[n], sample, frames[track.targets[n]!]!);
+      track.action.apply(prepared[n], sample, frames[track.targets[n]!]!);
     }
   }
   for (let o = 0; o < frames.length; o++) {

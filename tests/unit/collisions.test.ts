@@ -19,7 +19,7 @@ function sphereProxy(radius: number): ProxyMesh {
 }
 
 function pose(position: Vector3, quaternion: Quaternion, scale: number): Pose {
-  return { objectId: '', position, quaternion, scale: new Vector3(scale, scale, scale), lattice: new Float32Array(LATTICE_FLOATS), trail: { direction: new Vector3(), length: 0 } };
+  return { objectId: '', position, quaternion, scale: new Vector3(scale, scale, scale), lattice: new Float64Array(LATTICE_FLOATS), trail: { direction: new Vector3(), length: 0, appearance: null } };
 }
 
 function randomPose(random: Random): Pose {

@@ -38,8 +38,8 @@ export class Collider {
   private readonly rest: Float32Array;
   private readonly deformed: Float32Array;
   private readonly restArea: Float64Array;
-  private readonly lattice = new Float32Array(LATTICE_FLOATS);
-  private readonly scaled = new Float32Array(LATTICE_FLOATS);
+  private readonly lattice = new Float64Array(LATTICE_FLOATS);
+  private readonly scaled = new Float64Array(LATTICE_FLOATS);
   private readonly localBox = new Box3();
   private readonly lastMatrix = new Matrix4();
   private fresh = true;
@@ -119,7 +119,7 @@ function triangleArea(positions: Float32Array, index: ArrayLike<number>, triangl
   return cross.crossVectors(ab, ac).length() / 2;
 }
 
-function sameValues(a: Float32Array, b: Float32Array): boolean {
+function sameValues(a: Float64Array, b: Float64Array): boolean {
   for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
   return true;
 }

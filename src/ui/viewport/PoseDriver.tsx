@@ -2,7 +2,7 @@
 // poses into the meshes. Renders on demand: playhead or document changes request a frame, and
 // playback requests the next one, so an idle scene costs nothing.
 import { useFrame, useThree } from '@react-three/fiber';
-import { useRef } from 'react';
+import { useEffect, useRef } from 'react';
 import { evaluate } from '../../engine/evaluate';
 import { advancePlayhead, usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
@@ -10,6 +10,7 @@ import { useStoreSubscription } from '../hooks/useStoreSubscription';
 import { recordFrameDrawn, recordFrameStart } from './frame-probe';
 import { checkLiveContacts } from './live-contacts';
 import type { MeshRegistry } from './mesh-registry';
+import { setTrailTextureListener } from './trail-material';
 
 const MAX_FRAME_STEP = 0.1;
 
@@ -18,6 +19,7 @@ export function PoseDriver({ registry }: { registry: MeshRegistry }) {
   const wasPlaying = useRef(false);
 
   useStoreSubscription(() => invalidate(), [usePlayback, useScene]);
+  useEffect(() => setTrailTextureListener(() => invalidate()), [invalidate]);
 
   useFrame((_, delta) => {
     recordFrameStart();
@@ -26,8 +28,9 @@ export function PoseDriver({ registry }: { registry: MeshRegistry }) {
     // The clock runs while idle; the first frame of playback must not jump by the idle time.
     if (playing) advancePlayhead(wasPlaying.current ? Math.min(delta, MAX_FRAME_STEP) : 0, doc.settings.duration);
     wasPlaying.current = playing;
-    const poses = evaluate(doc, usePlayback.getState().time);
-    registry.applyPoses(poses);
+    const time = usePlayback.getState().time;
+    const poses = evaluate(doc, time);
+    registry.applyPoses(poses, time);
     checkLiveContacts(doc, poses);
     if (playing) invalidate();
   }, -1);

@@ -66,7 +66,8 @@ const pairVectors = new Float64Array(LATTICE_POINTS * 3);
 
 /** A prepared bend of one object's lattice: adds its displacement at `amount` (0 = rest, 1 = full). */
 export class BendWriter implements LatticeWriter {
-  amount = 0.5;
+  /** This frame's amount, [0] (0 = rest, 1 = full): a typed array, whose stores never box a double (a field's may). */
+  readonly amount = new Float64Array(1);
   /** Distinct length coordinates s. */
   private readonly lengths: Float64Array;
   /** Distinct (s, a) pairs: the index of s in `lengths`, a, and the pair's share of the centre's weight. */
@@ -105,7 +106,7 @@ export class BendWriter implements LatticeWriter {
 
   /** Fills the pair scratch with this frame's pinned displacements; false when there is no bend. */
   private turn(): boolean {
-    const k = this.curvature * this.amount;
+    const k = this.curvature * this.amount[0]!;
     if (Math.abs(k) < 1e-12) return false;
     const radius = 1 / k;
     for (let u = 0; u < this.lengths.length; u++) {
@@ -137,7 +138,7 @@ export class BendWriter implements LatticeWriter {
     return true;
   }
 
-  addTo(lattice: Float32Array): void {
+  addTo(lattice: Float64Array): void {
     if (!this.turn()) return;
     const offsets = this.pointOffset;
     for (let p = 0, w = 0; p < LATTICE_POINTS; p++, w += 3) {
@@ -152,7 +153,7 @@ export class BendWriter implements LatticeWriter {
    * The fused pass for the common case, one bend: writes the separable offsets (12 coefficients,
    * [4 · axis + index]) with the bend added, each control point once and without reading back.
    */
-  writeOver(lattice: Float32Array, separable: Float64Array): boolean {
+  writeOver(lattice: Float64Array, separable: Float64Array): boolean {
     if (!this.turn()) return false;
     const offsets = this.pointOffset;
     for (let k = 0, p = 0, w = 0; k < 4; k++) {
@@ -258,7 +259,7 @@ export const bendAction = defineAction({
       }
     }
     if (amount === 0) return;
-    writer.amount = amount;
+    writer.amount[0] = amount;
     frame.lattice.addWriter(writer);
   },
 });
