@@ -14,7 +14,10 @@ export interface ContactsState {
   error: string | null;
   /** The marker clicked last, with the row (object) it was clicked on: its details stay open. */
   selected: { markerId: string; objectId: string } | null;
+  /** The marker under the pointer (or focused), seen from its row's object. */
+  hovered: { markerId: string; objectId: string } | null;
   select(selected: ContactsState['selected']): void;
+  hover(hovered: ContactsState['hovered']): void;
 }
 
 export const useContacts = create<ContactsState>()((set) => ({
@@ -23,8 +26,12 @@ export const useContacts = create<ContactsState>()((set) => ({
   sweeping: false,
   error: null,
   selected: null,
+  hovered: null,
   select(selected) {
     set({ selected });
+  },
+  hover(hovered) {
+    set({ hovered });
   },
 }));
 

@@ -51,21 +51,27 @@ test('hovering a marker names the other object and shows the point and normal; c
   await expect(page.getByRole('tooltip')).toContainText('Contact with Floor');
 });
 
-test('at a contact the viewport draws its point and normal, and names who touches whom; elsewhere nothing', async ({ page }) => {
+test('at a selected marker’s contact the viewport draws its point and normal, and names who touches whom; elsewhere nothing', async ({ page }) => {
   await openFirstDemo(page);
   await setTime(page, 1);
   expect((await findColour(page, 'magenta')).count).toBe(0);
   await expect(page.getByTestId('live-contacts')).toHaveText('');
   await setTime(page, 56 / 30);
+  await expect(page.getByTestId('live-contacts')).toHaveText('Touching: Floor – Ball');
+  expect((await findColour(page, 'magenta')).count).toBe(0); // no marker chosen: no arrow over the scene
+  await ballMarkers(page).nth(1).click(); // selects it, and the playhead goes to frame 56
+  await page.mouse.move(5, 5);
+  await expect.poll(async () => (await findColour(page, 'magenta')).count).toBeGreaterThan(150);
   const arrow = await findColour(page, 'magenta');
   const ball = await findColour(page, 'red');
-  expect(arrow.count).toBeGreaterThan(150);
   // The arrow stands at the ball's bottom and points up through it.
   expect(Math.abs(arrow.x - (ball.minX + ball.maxX) / 2)).toBeLessThan(12);
   expect(arrow.maxY).toBeGreaterThan(ball.maxY - 8);
   expect(arrow.minY).toBeLessThan(ball.maxY);
-  await expect(page.getByTestId('live-contacts')).toHaveText('Touching: Floor – Ball');
   await page.screenshot({ path: 'test-results/collisions-contact.png' });
+  // Off the contact: no arrow.
+  await setTime(page, 1);
+  expect((await findColour(page, 'magenta')).count).toBe(0);
 });
 
 test('moving the ball’s motion path clip moves its markers with it', async ({ page }) => {

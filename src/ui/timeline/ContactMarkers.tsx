@@ -62,10 +62,14 @@ function MarkerView({ marker, objectId, zoom, stale }: { marker: ContactMarker; 
   const enter = () => {
     clearTimeout(leaveTimer.current);
     setHovered(true);
+    useContacts.getState().hover({ markerId: marker.id, objectId });
   };
   const leave = () => {
     clearTimeout(leaveTimer.current);
-    leaveTimer.current = window.setTimeout(() => setHovered(false), HOVER_GRACE_MS);
+    leaveTimer.current = window.setTimeout(() => {
+      setHovered(false);
+      if (useContacts.getState().hovered?.markerId === marker.id) useContacts.getState().hover(null);
+    }, HOVER_GRACE_MS);
   };
 
   const label = `Contact with ${otherName} at ${marker.start.toFixed(2)} s`;

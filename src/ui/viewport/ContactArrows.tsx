@@ -1,13 +1,15 @@
-// Draws the contacts of the frame on screen (paper §4.1: "collision point, and collision direction
-// (normal)"): a dot at each contact point and an arrow along its normal, out of the first object
-// of the pair into the second (into the selected marker's object, when one is selected), drawn
-// over the models. A pool of meshes placed each frame; no allocation, no React render per frame.
-// The readout beside the canvas names who touches whom, rewritten only when that changes.
-import { useFrame } from '@react-three/fiber';
+// Draws the contact of the hovered or selected event marker while the frame on screen is in it
+// (paper §4.1: "collision point, and collision direction (normal)"): a dot at the contact point and
+// an arrow along the normal, into the marker's row object, drawn over the models. Only that pair's:
+// a duck standing on the floor would otherwise carry an arrow all the time. A pool of meshes
+// placed each frame; no allocation, no React render per frame. The readout beside the canvas
+// names who touches whom (every pair), rewritten only when that changes.
+import { useFrame, useThree } from '@react-three/fiber';
 import { useEffect, useMemo, type RefObject } from 'react';
 import { ConeGeometry, CylinderGeometry, Group, Mesh, MeshBasicMaterial, SphereGeometry, Vector3 } from 'three';
 import { useContacts } from '../../store/contacts';
 import { useScene } from '../../store/scene-store';
+import { useStoreSubscription } from '../hooks/useStoreSubscription';
 import { liveContacts } from './live-contacts';
 
 const MAX_SHOWN = 8;
@@ -42,24 +44,29 @@ export function ContactArrows({ readout }: { readout: RefObject<HTMLDivElement |
   const { root, arrows, dispose } = useMemo(makeArrows, []);
   useEffect(() => dispose, [dispose]);
   const shown = useMemo(() => ({ signature: -1 }), []);
+  // The viewport draws on demand: hovering or selecting a marker asks for a frame.
+  const invalidate = useThree((state) => state.invalidate);
+  useStoreSubscription(() => invalidate(), [useContacts]);
 
   useFrame(() => {
     const count = liveContacts.contactCount;
-    const selected = useContacts.getState().selected;
+    const { hovered, selected, markers } = useContacts.getState();
+    const focus = hovered ?? selected;
+    const marker = focus ? markers.find((m) => m.id === focus.markerId) : undefined;
     const objects = useScene.getState().doc.objects;
     let signature = count;
-    for (let i = 0; i < MAX_SHOWN; i++) {
-      const arrow = arrows[i]!;
-      arrow.visible = i < count;
-      if (i >= count) continue;
+    let drawn = 0;
+    for (let i = 0; i < count; i++) {
       const contact = liveContacts.contact(i);
       signature = (signature * 31 + contact.a * 7919 + contact.b) | 0;
-      // The stored normal points from b into a: into a only when a is the selected marker's object.
-      const intoA = selected !== null && objects[contact.a]?.id === selected.objectId;
-      direction.copy(contact.normal).multiplyScalar(intoA ? 1 : -1);
+      if (!marker || !focus || drawn === MAX_SHOWN || objects[contact.a]?.id !== marker.a || objects[contact.b]?.id !== marker.b) continue;
+      const arrow = arrows[drawn++]!;
+      // The stored normal points from b into a: into a when a is the marker's row object.
+      direction.copy(contact.normal).multiplyScalar(focus.objectId === marker.a ? 1 : -1);
       arrow.position.copy(contact.point);
       arrow.quaternion.setFromUnitVectors(up, direction);
     }
+    for (let i = 0; i < MAX_SHOWN; i++) arrows[i]!.visible = i < drawn;
     if (signature !== shown.signature && readout.current) {
       shown.signature = signature;
       const names: string[] = [];
