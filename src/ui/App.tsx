@@ -13,6 +13,7 @@ import { Timeline } from './timeline/Timeline';
 import { GraphPanel } from './graph/GraphPanel';
 import { useUi } from '../store/ui-store';
 import { watchSceneEnd } from './timeline/scene-end';
+import { watchContacts } from './collision/contact-sweeps';
 import { Viewport } from './viewport/Viewport';
 
 export function App() {
@@ -37,11 +38,13 @@ export function App() {
       void openSceneFile(file);
     };
     const stopWatching = watchSceneEnd();
+    const stopContacts = watchContacts();
     window.addEventListener('keydown', onKey);
     window.addEventListener('dragover', onDragOver);
     window.addEventListener('drop', onDrop);
     return () => {
       stopWatching();
+      stopContacts();
       window.removeEventListener('keydown', onKey);
       window.removeEventListener('dragover', onDragOver);
       window.removeEventListener('drop', onDrop);

@@ -8,6 +8,7 @@ import { advancePlayhead, usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
 import { useStoreSubscription } from '../hooks/useStoreSubscription';
 import { recordFrameDrawn, recordFrameStart } from './frame-probe';
+import { checkLiveContacts } from './live-contacts';
 import type { MeshRegistry } from './mesh-registry';
 import { setTrailTextureListener } from './trail-material';
 
@@ -28,7 +29,9 @@ export function PoseDriver({ registry }: { registry: MeshRegistry }) {
     if (playing) advancePlayhead(wasPlaying.current ? Math.min(delta, MAX_FRAME_STEP) : 0, doc.settings.duration);
     wasPlaying.current = playing;
     const time = usePlayback.getState().time;
-    registry.applyPoses(evaluate(doc, time), time);
+    const poses = evaluate(doc, time);
+    registry.applyPoses(poses, time);
+    checkLiveContacts(doc, poses);
     if (playing) invalidate();
   }, -1);
   // After r3f's own render (priority 1 takes over rendering, so render here explicitly).
