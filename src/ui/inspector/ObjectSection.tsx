@@ -1,12 +1,12 @@
 // The selected object: its name (committed on Enter or blur), its colour and its model.
-import { useId, useRef, useState } from 'react';
+import { useId, useState } from 'react';
 import { MAX_COORDINATE, type SceneObject, type Vec3 } from '../../engine/schema';
 import { setObjectsCollider, setObjectsHidden, setObjectTransform, type RestPose } from '../../store/object-edits';
 import { useUi } from '../../store/ui-store';
 import { duplicateSelectedObjects, removeSelectedObjects } from '../timeline/commands';
 import { renameObject, setObjectColor } from '../../store/scene-edits';
 import { useScene } from '../../store/scene-store';
-import { CheckboxField, Section, Vec3Field } from './ParamFields';
+import { CheckboxField, ColorField, Section, Vec3Field } from './ParamFields';
 
 function NameField({ object }: { object: SceneObject }) {
   const id = useId();
@@ -32,45 +32,6 @@ function NameField({ object }: { object: SceneObject }) {
           else if (event.key === 'Escape') setDraft(null);
         }}
       />
-    </div>
-  );
-}
-
-/** The native picker sends input while it is open and change when it closes: one undo step. */
-function ColourField({ object }: { object: SceneObject }) {
-  const id = useId();
-  const picking = useRef(false);
-  const finish = () => {
-    if (!picking.current) return;
-    picking.current = false;
-    useScene.getState().commitGesture();
-  };
-  return (
-    <div className="field">
-      <label htmlFor={id}>Colour</label>
-      <span className="entry">
-        <input
-          id={id}
-          type="color"
-          value={object.color}
-          onChange={(event) => {
-            const color = event.currentTarget.value;
-            const store = useScene.getState();
-            if (!picking.current) {
-              picking.current = true;
-              store.beginGesture('change colour');
-            }
-            store.preview((doc) => setObjectColor(doc, object.id, color));
-          }}
-          ref={(input) => {
-            // React's onChange is the input event; the native change event ends the pick.
-            input?.addEventListener('change', finish);
-            return () => input?.removeEventListener('change', finish);
-          }}
-          onBlur={finish}
-        />
-        <code className="colour-value">{object.color}</code>
-      </span>
     </div>
   );
 }
@@ -104,7 +65,7 @@ export function ObjectSection({ object }: { object: SceneObject }) {
       <h2 className="inspector-heading">{object.name}</h2>
       <Section title="Object">
         <NameField object={object} />
-        <ColourField object={object} />
+        <ColorField label="Colour" value={object.color} edit={(doc, color) => setObjectColor(doc, object.id, color)} />
         <div className="field">
           <span className="field-label">Model</span>
           <span className="model-name">{object.custom?.file ?? object.model}</span>
