@@ -3,9 +3,8 @@
 // built app as a person does (Scene menu, the timeline's ruler, the track's Mute button). Run
 // `npm run build` first (or set SWAY_DIST to another build folder). Uses Debian's Chromium like
 // the e2e tests.
-import { spawn } from 'node:child_process';
 import { mkdirSync, writeFileSync } from 'node:fs';
-import { chromium } from '@playwright/test';
+import { withBuiltApp } from './built-app.mjs';
 
 const port = Number(process.env.SWAY_GALLERY_PORT ?? 4392);
 const dist = process.env.SWAY_DIST ?? 'dist';
@@ -24,17 +23,10 @@ const SHOTS = [
   { file: 'anticipation', title: 'Anticipation — the duck pulls back before the dash', demo: 'Duck dash', frame: 33, track: 'Anticipation track of Duck', colour: 'yellow' },
 ];
 
-const server = spawn('node_modules/.bin/vite', ['preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--outDir', dist, '--bypass-lock'], { stdio: 'ignore' });
-try {
-  await new Promise((resolve) => setTimeout(resolve, 2500));
-  const browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
-    args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--no-sandbox'],
-  });
-  const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+await withBuiltApp(port, async (page, url) => {
   mkdirSync('docs/presets', { recursive: true });
   for (const shot of SHOTS) {
-    await page.goto(`http://127.0.0.1:${port}/`);
+    await page.goto(url);
     await page.waitForFunction(() => document.querySelector('.viewport canvas') !== null);
     if (shot.scene) {
       const chooser = page.waitForEvent('filechooser');
@@ -57,10 +49,7 @@ try {
     writeFileSync(`docs/presets/${shot.file}.png`, Buffer.from(png.split(',')[1], 'base64'));
     console.log(`docs/presets/${shot.file}.png`);
   }
-  await browser.close();
-} finally {
-  server.kill();
-}
+}, dist);
 
 async function frames(page, count) {
   await page.evaluate((n) => new Promise((resolve) => {

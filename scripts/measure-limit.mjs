@@ -1,44 +1,16 @@
 // npm run bench:browser: the app at the clip limit, in the built page (dist/), as a person uses it:
 // open a 16,000-clip scene, play, scrub, undo and redo. Prints how long each took to answer and
 // the long tasks (main-thread work of 50 ms or more, which delay input) each caused.
-import { chromium } from '@playwright/test';
-import { spawn } from 'node:child_process';
+import { withBuiltApp } from './built-app.mjs';
 
-const PORT = 4391;
-const server = spawn('npx', ['vite', 'preview', '--host', '127.0.0.1', '--port', String(PORT), '--strictPort', '--bypass-lock', '--outDir', process.env.SWAY_DIST ?? 'dist'], { stdio: ['ignore', 'ignore', 'inherit'], detached: true });
-const stop = () => {
-  try {
-    process.kill(-server.pid);
-  } catch {
-    // already gone
-  }
-};
-try {
-  await measure();
-} finally {
-  stop();
-}
+await withBuiltApp(4391, measure);
 
-async function measure() {
+async function measure(page) {
   const tracks = Array.from({ length: 8 }, (_, t) => ({
     id: `t${t}`, target: { kind: 'object', id: 'a' }, stylization: 'bend',
     clips: Array.from({ length: 2000 }, (_, c) => ({ id: `c${t}-${c}`, start: c * 0.5, duration: 0.4, params: { bendFactor: 0.3 } })),
   }));
   const text = JSON.stringify({ format: 'sway-scene', version: 1, name: 'At the limit', settings: { fps: 30, duration: 1000 }, objects: [{ id: 'a', name: 'Duck', model: 'duck' }], tracks });
-  const browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
-    args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--no-sandbox', '--disable-background-networking', '--disable-component-update', '--no-first-run'],
-  });
-  const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
-  for (let tries = 0; ; tries++) {
-    try {
-      await page.goto(`http://127.0.0.1:${PORT}/`);
-      break;
-    } catch (error) {
-      if (tries > 300) throw error;
-      await new Promise((resolve) => setTimeout(resolve, 200));
-    }
-  }
   await page.waitForFunction(() => document.querySelector('.viewport canvas') !== null);
   await page.waitForTimeout(1500);
   await page.evaluate(() => {
@@ -86,5 +58,4 @@ async function measure() {
   await page.getByRole('button', { name: 'Redo' }).click();
   await sceneName('At the limit');
   await report('redo it', started, await now());
-  await browser.close();
 }

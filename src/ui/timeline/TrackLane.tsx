@@ -5,6 +5,7 @@ import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';
 import { trackLabel } from './track-label';
 import { ClipView } from './ClipView';
+import { inWindow } from './time-window';
 import type { TimelineRow } from './rows';
 
 interface Props {
@@ -40,7 +41,7 @@ export const TrackLane = memo(function TrackLane({ row, track, zoom, selectedCli
         </button>
       </div>
       <div className="tl-lane" data-lane>
-        {track.clips.filter((clip) => clip.start + clip.duration >= windowStart && clip.start <= windowEnd).map((clip) => (
+        {track.clips.filter((clip) => inWindow({ start: windowStart, end: windowEnd }, clip.start, clip.start + clip.duration)).map((clip) => (
           <ClipView key={clip.id} track={track} clip={clip} zoom={zoom} selected={selectedClipIds.includes(clip.id)} />
         ))}
       </div>
