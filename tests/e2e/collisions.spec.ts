@@ -94,6 +94,8 @@ test('moving the ball’s motion path clip moves its markers with it', async ({ 
 test('a clip edge dragged near a marker snaps to it', async ({ page }) => {
   await openFirstDemo(page);
   await expect(ballMarkers(page)).toHaveCount(4);
+  // Let the sweep land: its markers replace the ones drawn faded meanwhile.
+  await expect(page.locator('.contact-marker.stale')).toHaveCount(0);
   // The fish's second Bend clip ends at 2.5 s; the ball's third contact starts a little later.
   const marker = ballMarkers(page).nth(2);
   const markerBox = (await marker.boundingBox())!;

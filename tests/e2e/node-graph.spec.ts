@@ -79,9 +79,13 @@ test('anticipation switched from Bend to Rotate by connecting a Rotate node: inc
   await expect(clip).toHaveClass(/inactive/);
   await expect(page.getByRole('note')).toContainText("Its node graph's cluster is incomplete");
   // A progress output does not connect to the Effect's action input: the drag is refused.
-  const edgesBefore = await graph(page).locator('.react-flow__edge').count();
+  // This cluster's edges, Animation → Bend and Rotate → Effect (React Flow draws an edge once it
+  // has measured its nodes, so they are waited for, not counted at once).
+  const clusterEdges = graph(page).locator('.react-flow__edge[data-id^="duck-anticipation|"]');
+  const edgesBefore = 2;
+  await expect(clusterEdges).toHaveCount(edgesBefore);
   await dragBetween(page, handle(node(page, 'duck-anticipation', 'animation'), 'source'), handle(node(page, 'duck-anticipation', 'effect'), 'target'));
-  await expect(graph(page).locator('.react-flow__edge')).toHaveCount(edgesBefore);
+  await expect(clusterEdges).toHaveCount(edgesBefore);
 
   await dragBetween(page, handle(node(page, 'duck-anticipation', 'animation'), 'source'), handle(rotate, 'target'));
   await expect(node(page, 'duck-anticipation', 'effect')).not.toContainText('Incomplete');
