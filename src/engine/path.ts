@@ -282,6 +282,27 @@ export function pathFrameAt(path: BakedPath, at: Readonly<PathProgress>, out: Qu
   const j = locate(path, at);
   const t = lerpAt(path.tangents, j, frameTangent);
   normalizeInPlace(t);
+  return frameAlong(path, j, t, out);
+}
+
+/**
+ * samplePathAt and pathFrameAt at one progress, with one search for it: what a motion path that
+ * turns its object to the path needs each frame.
+ */
+export function samplePathAndFrameAt(path: BakedPath, at: Readonly<PathProgress>, position: Vector3, tangent: Vector3, frame: Quaternion): void {
+  if (path.count < 2) {
+    samplePathAt(path, at, position, tangent);
+    frame.identity();
+    return;
+  }
+  const j = locate(path, at);
+  lerpAt(path.points, j, position);
+  normalizeInPlace(lerpAt(path.tangents, j, tangent));
+  frameAlong(path, j, tangent, frame);
+}
+
+/** The frame at the place `locate` found (interval j), given the unit tangent `t` there. */
+function frameAlong(path: BakedPath, j: number, t: Vector3, out: Quaternion): Quaternion {
   const n = lerpAt(path.normals, j, frameNormal);
   // Gram-Schmidt, written out: three's helpers take doubles as arguments, which may box.
   const dot = n.x * t.x + n.y * t.y + n.z * t.z;

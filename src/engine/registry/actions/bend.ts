@@ -16,6 +16,7 @@
 import { Quaternion, Vector3 } from 'three';
 import { z } from 'zod';
 import { boxSize as boxSizeOf, LATTICE_POINTS, restCoordinate, type LatticeBox } from '../../ffd';
+import { AxisBendWriter } from './axis-bend';
 import { latticeWeights, longestAxisFrom, MotionBendWriter } from './motion-bend';
 import type { LatticeWriter } from '../../lattice-accumulator';
 import { AXES, CENTERS, vec3, type Axis, type Center, type Vec3 } from '../../schema-parts';
@@ -181,7 +182,7 @@ export interface BendGeometry {
 }
 
 /** Builds the bend of `box` (null when it cannot bend: no direction, or a flat lattice). */
-export function prepareBendWriter(box: LatticeBox, g: BendGeometry): BendWriter | null {
+export function prepareBendWriter(box: LatticeBox, g: BendGeometry): BendWriter | AxisBendWriter | null {
   const c = centerPoint(box, g.center, g.centerPoint, new Vector3());
   const d = g.direction === 'freeform' ? new Vector3(...g.directionVector) : axisVector(g.direction, new Vector3());
   if (d.lengthSq() === 0) return null;
@@ -199,12 +200,23 @@ export function prepareBendWriter(box: LatticeBox, g: BendGeometry): BendWriter 
     if (farthest > reach + 1e-9) [length, reach] = [across, farthest];
   }
   if (!length || reach < 1e-9) return null;
+  const curvature = (g.factor * Math.PI) / 2 / reach;
+  const lengthAxis = boxAxisOf(length), directionAxis = boxAxisOf(d);
+  if (lengthAxis >= 0 && directionAxis >= 0) return new AxisBendWriter(box, c, lengthAxis, directionAxis, Math.sign(d.getComponent(directionAxis)), curvature);
   const points = rest.map((v) => ({ s: v.dot(length), a: v.dot(d) }));
-  return new BendWriter(length, d, (g.factor * Math.PI) / 2 / reach, points, latticeWeights(box, c));
+  return new BendWriter(length, d, curvature, points, latticeWeights(box, c));
+}
+
+/** The box axis (0, 1, 2) a unit vector lies along, or -1. */
+function boxAxisOf(v: Vector3): number {
+  for (let a = 0; a < 3; a++) if (Math.abs(v.getComponent(a)) === 1) return a;
+  return -1;
 }
 
 interface PreparedBend {
-  writer: BendWriter | MotionBendWriter | null;
+  /** A bend along Bend Direction (bendAlong) or against the motion (bendAgainst); null when it cannot bend. */
+  bendAlong: BendWriter | AxisBendWriter | null;
+  bendAgainst: MotionBendWriter | null;
   bySpeed: boolean;
   /** The object's size along its longest box axis, in model units. */
   size: number;
@@ -228,7 +240,7 @@ export const bendAction = defineAction({
       const c = centerPoint(box, p.bendCenter, p.bendCenterPoint, new Vector3());
       const { axis, reach } = longestAxisFrom(box, c);
       const writer = reach > 1e-9 ? new MotionBendWriter(axis, (p.bendFactor * Math.PI) / 2 / reach, c, box, latticeWeights(box, c)) : null;
-      return { writer, bySpeed: p.bySpeed, size };
+      return { bendAlong: null, bendAgainst: writer, bySpeed: p.bySpeed, size };
     }
     const writer = prepareBendWriter(box, {
       center: p.bendCenter,
@@ -237,29 +249,31 @@ export const bendAction = defineAction({
       directionVector: p.bendDirectionVector,
       factor: p.bendFactor,
     });
-    return { writer, bySpeed: p.bySpeed, size };
+    return { bendAlong: writer, bendAgainst: null, bySpeed: p.bySpeed, size };
   },
   apply(prepared, sample, frame) {
-    const writer = prepared.writer;
-    if (!writer) return;
     // paper §5.1.3: the bend grows with progress, from rest to the full Bend Factor.
     let amount = sample.progress;
-    if (prepared.bySpeed || writer instanceof MotionBendWriter) {
+    if (prepared.bySpeed) {
       const v = frame.motion.velocity;
-      if (prepared.bySpeed) {
-        // speedAmount, written out: a number returned from a call the engine does not inline is boxed.
-        const n = Math.sqrt(v.x * v.x + v.y * v.y + v.z * v.z) / Math.max(prepared.size * Math.max(frame.baseScale.x, frame.baseScale.y, frame.baseScale.z), 1e-9);
-        amount *= n / (1 + n);
-      }
-      if (writer instanceof MotionBendWriter) {
-        // Against the velocity, in the object's own frame: world = align · base · spin.
-        spin.copy(frame.align).multiply(frame.baseQuaternion).multiply(frame.spin).invert();
-        velocity.copy(v).applyQuaternion(spin).divide(frame.baseScale);
-        if (!writer.aimAgainst(velocity)) return;
-      }
+      // speedAmount, written out: a number returned from a call the engine does not inline is boxed.
+      const n = Math.sqrt(v.x * v.x + v.y * v.y + v.z * v.z) / Math.max(prepared.size * Math.max(frame.baseScale.x, frame.baseScale.y, frame.baseScale.z), 1e-9);
+      amount *= n / (1 + n);
     }
     if (amount === 0) return;
-    writer.amount[0] = amount;
-    frame.lattice.addWriter(writer);
+    const along = prepared.bendAlong;
+    if (along) {
+      along.amount[0] = amount;
+      frame.lattice.addWriter(along);
+      return;
+    }
+    const against = prepared.bendAgainst;
+    if (!against) return;
+    // Against the velocity, in the object's own frame: world = align · base · spin.
+    spin.copy(frame.align).multiply(frame.baseQuaternion).multiply(frame.spin).invert();
+    velocity.copy(frame.motion.velocity).applyQuaternion(spin).divide(frame.baseScale);
+    if (!against.aimAgainst(velocity)) return;
+    against.amount[0] = amount;
+    frame.lattice.addWriter(against);
   },
 });

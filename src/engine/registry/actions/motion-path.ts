@@ -4,7 +4,7 @@
 // frame, keeping the roll the object had at rest. It also records the motion context (position, velocity, tangent, progress) for later phases.
 import { Matrix4, Quaternion, Vector3 } from 'three';
 import { z } from 'zod';
-import { pathFrameAt, referenceNormal, samplePathAt, type BakedPath } from '../../path';
+import { referenceNormal, samplePathAndFrameAt, samplePathAt, type BakedPath } from '../../path';
 import { AXES, id, vec3 } from '../../schema-parts';
 import { axisVector } from '../geometry';
 import { AXIS_OPTIONS } from '../options';
@@ -69,7 +69,13 @@ export const motionPathAction = defineAction({
     motion.progress = progress;
     motion.curve = sample.curve;
     motion.local = sample.local;
-    samplePathAt(path, sample, motion.position, motion.tangent);
+    if (prepared.rotateToPath) {
+      samplePathAndFrameAt(path, sample, motion.position, motion.tangent, frame.align);
+      frame.align.multiply(prepared.restInverse);
+    } else {
+      samplePathAt(path, sample, motion.position, motion.tangent);
+      frame.align.copy(IDENTITY);
+    }
     // d position / dt = path length · d progress / dt, along the tangent (the baked path is
     // parametrised by arc length).
     // Field by field: three's multiplyScalar takes a double, boxed when V8 does not inline it.
@@ -82,7 +88,5 @@ export const motionPathAction = defineAction({
     const pose = frame.pose;
     pose.position.copy(motion.position);
     pose.trail.direction.copy(motion.tangent).negate();
-    if (prepared.rotateToPath) pathFrameAt(path, sample, frame.align).multiply(prepared.restInverse);
-    else frame.align.copy(IDENTITY);
   },
 });

@@ -1,0 +1,147 @@
+// The bend along a box axis (Bend Direction one of ±X, ±Y, ±Z), the common case of bend.ts: the
+// same circle as BendWriter, in closed form. The length axis L is then a box axis too, its lattice
+// layers equally spaced (s_i = s₀ + i·Δ), so the half-angles θ_i/2 follow by angle addition from
+// two sines and two cosines (one of each when the centre lies on a layer, s₀ = 0), and the pin —
+// the Bernstein weights being a product per axis — reduces to sums over the four layers. Each
+// control point is then written once, from its L and D layers, with no intermediate table.
+// tests/unit/bend-axis.test.ts checks it against BendWriter.
+import type { Vector3 } from 'three';
+import { bernstein, boxSize, LATTICE_FLOATS, restCoordinate, type LatticeBox } from '../../ffd';
+import type { LatticeWriter } from '../../lattice-accumulator';
+
+/** Per-frame scratch: sin θ_i (0–3) and 1 − cos θ_i (4–7) of the four L layers. */
+const turns = new Float64Array(8);
+const ZERO_SEPARABLE = new Float64Array(12);
+const scratch = new Float64Array(LATTICE_FLOATS);
+const STRIDES = [1, 4, 16] as const;
+
+export class AxisBendWriter implements LatticeWriter {
+  /** This frame's amount, [0] (0 = rest, 1 = full): a typed array, whose stores never box a double. */
+  readonly amount = new Float64Array(1);
+  /** Lattice-index strides (1, 4, 16) of L, D and the third axis O, and the xyz component of each. */
+  private readonly strideL: number;
+  private readonly strideD: number;
+  private readonly strideO: number;
+  private readonly componentL: number;
+  private readonly componentD: number;
+  private readonly componentO: number;
+  /** Sign of D along its box axis. */
+  private readonly signD: number;
+  /** s of layer 0 along L, and the spacing of the layers. */
+  private readonly s0: number;
+  private readonly ds: number;
+  /** a (along D) of the four D layers. */
+  private readonly across: Float64Array;
+  /** The Bend Center's Bernstein weights along L, and Σ wD·a, Σ wD, Σ wO. */
+  private readonly pinL: Float64Array;
+  private readonly pinAcross: number;
+  private readonly pinD: number;
+  private readonly pinO: number;
+
+  constructor(
+    box: LatticeBox,
+    center: Vector3,
+    lengthAxis: number,
+    directionAxis: number,
+    signD: number,
+    /** Curvature at amount 1, per model unit. */
+    readonly curvature: number,
+  ) {
+    const other = 3 - lengthAxis - directionAxis;
+    this.strideL = STRIDES[lengthAxis as 0 | 1 | 2];
+    this.strideD = STRIDES[directionAxis as 0 | 1 | 2];
+    this.strideO = STRIDES[other as 0 | 1 | 2];
+    this.componentL = lengthAxis;
+    this.componentD = directionAxis;
+    this.componentO = other;
+    this.signD = signD;
+    const layer = (axis: number, i: number) => restCoordinate(box, i * STRIDES[axis as 0 | 1 | 2], axis) - center.getComponent(axis);
+    this.s0 = layer(lengthAxis, 0);
+    this.ds = boxSize(box, lengthAxis) / 3;
+    this.across = Float64Array.from([0, 1, 2, 3], (i) => signD * layer(directionAxis, i));
+    const weights = (axis: number) => {
+      const b = new Float64Array(4);
+      const s = (center.getComponent(axis) - box.min[axis]!) / boxSize(box, axis);
+      bernstein(Math.min(1, Math.max(0, s)), b, new Float64Array(4));
+      return b;
+    };
+    this.pinL = weights(lengthAxis);
+    const wD = weights(directionAxis), wO = weights(other);
+    this.pinAcross = wD.reduce((sum, w, i) => sum + w * this.across[i]!, 0);
+    this.pinD = wD.reduce((sum, w) => sum + w, 0);
+    this.pinO = wO.reduce((sum, w) => sum + w, 0);
+  }
+
+  /** Fills `turns` with sin θ_i and 1 − cos θ_i of the four L layers; false when there is no bend. */
+  private turn(): boolean {
+    const k = this.curvature * this.amount[0]!;
+    if (Math.abs(k) < 1e-12) return false;
+    // Half-angles h_i = h₀ + i·δ; sin θ = 2 sin h cos h and 1 − cos θ = 2 sin² h (no cancellation).
+    const h0 = 0.5 * k * this.s0, delta = 0.5 * k * this.ds;
+    const sd = Math.sin(delta), cd = Math.cos(delta);
+    let sh = 0, ch = 1;
+    if (h0 !== 0) {
+      sh = Math.sin(h0);
+      ch = Math.cos(h0);
+    }
+    for (let i = 0; i < 4; i++) {
+      turns[i] = 2 * sh * ch;
+      turns[4 + i] = 2 * sh * sh;
+      const next = sh * cd + ch * sd;
+      ch = ch * cd - sh * sd;
+      sh = next;
+    }
+    return true;
+  }
+
+  /** Adds the bend: written into a scratch lattice, then summed (a bend after another writer). */
+  addTo(lattice: Float64Array): void {
+    if (!this.turn()) return;
+    this.emit(scratch, ZERO_SEPARABLE);
+    for (let w = 0; w < LATTICE_FLOATS; w++) lattice[w] = lattice[w]! + scratch[w]!;
+  }
+
+  writeOver(lattice: Float64Array, separable: Float64Array): boolean {
+    if (!this.turn()) return false;
+    this.emit(lattice, separable);
+    return true;
+  }
+
+  /**
+   * Writes every control point, the separable offsets plus the bend: on the circle of radius
+   * r = 1/κ, a point at (s, a) goes to s' = (r − a) sin θ, a' = r − (r − a) cos θ, less the Bend
+   * Center's own displacement.
+   */
+  private emit(lattice: Float64Array, separable: Float64Array): void {
+    const r = 1 / (this.curvature * this.amount[0]!);
+    const pinL = this.pinL, s0 = this.s0, ds = this.ds;
+    // The centre's displacement: Σ_p w_p d_p with w_p = wL·wD·wO, summed over the D and O layers.
+    const armPin = r * this.pinD - this.pinAcross;
+    let pinS = 0, pinA = 0;
+    for (let i = 0; i < 4; i++) {
+      pinS += pinL[i]! * (armPin * turns[i]! - this.pinD * (s0 + i * ds));
+      pinA += pinL[i]! * armPin * turns[4 + i]!;
+    }
+    pinS *= this.pinO;
+    pinA *= this.pinO;
+    const cL = this.componentL, cD = this.componentD, cO = this.componentO;
+    const sL = 3 * this.strideL, sD = 3 * this.strideD, sO = 3 * this.strideO;
+    const signD = this.signD, across = this.across;
+    const offL = 4 * cL, offD = 4 * cD, offO = 4 * cO;
+    for (let i = 0; i < 4; i++) {
+      const sin = turns[i]!, versine = turns[4 + i]!;
+      // Along L: sep + (r − a) sin θ − s − pinS; along D: sep + sign · ((r − a)(1 − cos θ) − pinA).
+      const baseL = separable[offL + i]! + r * sin - (s0 + i * ds) - pinS;
+      const baseA = r * versine - pinA;
+      for (let o = 0; o < 4; o++) {
+        const z = separable[offO + o]!;
+        for (let j = 0, v = i * sL + o * sO; j < 4; j++, v += sD) {
+          const a = across[j]!;
+          lattice[v + cL] = baseL - a * sin;
+          lattice[v + cD] = separable[offD + j]! + signD * (baseA - a * versine);
+          lattice[v + cO] = z;
+        }
+      }
+    }
+  }
+}
