@@ -17,6 +17,52 @@ export interface Blob2D {
   maxX: number;
 }
 
+/** What installPixelHelpers defines in the page. */
+export interface PagePixelHelpers {
+  /** The viewport's pixels now (RGBA rows), and device pixels per CSS pixel. */
+  viewport(): { image: ImageData; data: Uint8ClampedArray; width: number; height: number; scale: number };
+  /** Whether a pixel belongs to a colour class. */
+  matches(colour: ColourClass, r: number, g: number, b: number): boolean;
+}
+
+declare global {
+  interface Window {
+    __swayPixels?: PagePixelHelpers;
+  }
+}
+
+/**
+ * Defines window.__swayPixels in the page (once per document), for the pixel-reading functions
+ * passed to page.evaluate, which cannot import: the WebGL canvas is copied into a 2D canvas (the
+ * renderer keeps its drawing buffer) and read there, and each colour class is told apart the same
+ * way everywhere. Frames stay in the page: sending a whole canvas out to the test is slow.
+ */
+export async function installPixelHelpers(page: Page): Promise<void> {
+  await page.evaluate(() => {
+    window.__swayPixels ??= {
+      viewport() {
+        const canvas = document.querySelector('.viewport canvas') as HTMLCanvasElement;
+        const copy = document.createElement('canvas');
+        copy.width = canvas.width;
+        copy.height = canvas.height;
+        const context = copy.getContext('2d')!;
+        context.drawImage(canvas, 0, 0);
+        const image = context.getImageData(0, 0, copy.width, copy.height);
+        return { image, data: image.data, width: copy.width, height: copy.height, scale: canvas.width / canvas.clientWidth };
+      },
+      matches(colour, r, g, b) {
+        switch (colour) {
+          case 'red': return r > 110 && r > 2 * g && r > 2 * b;
+          case 'blue': return b > 110 && b > r + 50 && b > g + 20;
+          case 'yellow': return r > 90 && g > 0.72 * r && g < 1.05 * r && b < 0.5 * g;
+          case 'magenta': return r > 150 && b > 120 && g < 90;
+          case 'amber': return r > 200 && g > 120 && g < 190 && b < 90;
+        }
+      },
+    };
+  });
+}
+
 export async function nextFrames(page: Page, frames = 2): Promise<void> {
   await page.evaluate(
     (n) => new Promise<void>((resolve) => {
@@ -28,26 +74,15 @@ export async function nextFrames(page: Page, frames = 2): Promise<void> {
 }
 
 export async function findColour(page: Page, colour: ColourClass): Promise<Blob2D> {
+  await installPixelHelpers(page);
   return page.evaluate((wanted) => {
-    const canvas = document.querySelector('.viewport canvas') as HTMLCanvasElement;
-    const copy = document.createElement('canvas');
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const context = copy.getContext('2d')!;
-    context.drawImage(canvas, 0, 0);
-    const { data } = context.getImageData(0, 0, copy.width, copy.height);
+    const { data, width, height, scale } = window.__swayPixels!.viewport();
+    const matches = window.__swayPixels!.matches;
     let count = 0, sx = 0, sy = 0, minY = Infinity, maxY = -Infinity, minX = Infinity, maxX = -Infinity;
-    for (let y = 0; y < copy.height; y++) {
-      for (let x = 0; x < copy.width; x++) {
-        const i = 4 * (y * copy.width + x);
-        const r = data[i]!, g = data[i + 1]!, b = data[i + 2]!;
-        const match =
-          wanted === 'red' ? r > 110 && r > 2 * g && r > 2 * b
-          : wanted === 'blue' ? b > 110 && b > r + 50 && b > g + 20
-          : wanted === 'yellow' ? r > 90 && g > 0.72 * r && g < 1.05 * r && b < 0.5 * g
-          : wanted === 'magenta' ? r > 150 && b > 120 && g < 90
-          : r > 200 && g > 120 && g < 190 && b < 90;
-        if (!match) continue;
+    for (let y = 0; y < height; y++) {
+      for (let x = 0; x < width; x++) {
+        const i = 4 * (y * width + x);
+        if (!matches(wanted, data[i]!, data[i + 1]!, data[i + 2]!)) continue;
         count++; sx += x; sy += y;
         if (y < minY) minY = y;
         if (y > maxY) maxY = y;
@@ -55,7 +90,6 @@ export async function findColour(page: Page, colour: ColourClass): Promise<Blob2
         if (x > maxX) maxX = x;
       }
     }
-    const scale = canvas.width / canvas.clientWidth;
     return { count, x: sx / count / scale, y: sy / count / scale, minY: minY / scale, maxY: maxY / scale, minX: minX / scale, maxX: maxX / scale };
   }, colour);
 }
@@ -124,15 +158,10 @@ export async function openFirstDemo(page: Page): Promise<void> {
  * stay in the page: sending a whole canvas out to the test is slow).
  */
 export async function captureFrame(page: Page, name: string): Promise<void> {
+  await installPixelHelpers(page);
   await page.evaluate((key) => {
-    const canvas = document.querySelector('.viewport canvas') as HTMLCanvasElement;
-    const copy = document.createElement('canvas');
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const context = copy.getContext('2d')!;
-    context.drawImage(canvas, 0, 0);
     const store = ((window as unknown as { __swayFrames?: Record<string, ImageData> }).__swayFrames ??= {});
-    store[key] = context.getImageData(0, 0, copy.width, copy.height);
+    store[key] = window.__swayPixels!.viewport().image;
   }, name);
 }
 
@@ -183,22 +212,14 @@ export async function changedRegion(page: Page, a: string, b: string, fromX: num
 export async function midlineSag(page: Page, colour: ColourClass): Promise<number> {
   const blob = await findColour(page, colour);
   return page.evaluate(({ wanted, blob }) => {
-    const canvas = document.querySelector('.viewport canvas') as HTMLCanvasElement;
-    const copy = document.createElement('canvas');
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const context = copy.getContext('2d')!;
-    context.drawImage(canvas, 0, 0);
-    const { data } = context.getImageData(0, 0, copy.width, copy.height);
-    const scale = canvas.width / canvas.clientWidth;
+    const { data, width, height, scale } = window.__swayPixels!.viewport();
+    const matches = window.__swayPixels!.matches;
     const x0 = Math.round(blob.minX * scale), x1 = Math.round(blob.maxX * scale);
     const columnMean = (x: number) => {
       let n = 0, sum = 0;
-      for (let y = 0; y < copy.height; y++) {
-        const i = 4 * (y * copy.width + x);
-        const r = data[i]!, g = data[i + 1]!, b = data[i + 2]!;
-        const match = wanted === 'blue' ? b > 110 && b > r + 50 && b > g + 20 : wanted === 'red' ? r > 110 && r > 2 * g && r > 2 * b : r > 90 && g > 0.72 * r && g < 1.05 * r && b < 0.5 * g;
-        if (match) { n++; sum += y; }
+      for (let y = 0; y < height; y++) {
+        const i = 4 * (y * width + x);
+        if (matches(wanted, data[i]!, data[i + 1]!, data[i + 2]!)) { n++; sum += y; }
       }
       return n ? sum / n : NaN;
     };
@@ -221,21 +242,13 @@ export async function midlineSag(page: Page, colour: ColourClass): Promise<numbe
 export async function topCentreX(page: Page, colour: ColourClass, fraction = 0.3): Promise<number> {
   const blob = await findColour(page, colour);
   return page.evaluate(({ wanted, blob, fraction }) => {
-    const canvas = document.querySelector('.viewport canvas') as HTMLCanvasElement;
-    const copy = document.createElement('canvas');
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const context = copy.getContext('2d')!;
-    context.drawImage(canvas, 0, 0);
-    const { data } = context.getImageData(0, 0, copy.width, copy.height);
-    const scale = canvas.width / canvas.clientWidth;
+    const { data, width, scale } = window.__swayPixels!.viewport();
+    const matches = window.__swayPixels!.matches;
     let n = 0, sum = 0;
     for (let y = Math.round(blob.minY * scale); y <= (blob.minY + fraction * (blob.maxY - blob.minY)) * scale; y++) {
-      for (let x = 0; x < copy.width; x++) {
-        const i = 4 * (y * copy.width + x);
-        const r = data[i]!, g = data[i + 1]!, b = data[i + 2]!;
-        const match = wanted === 'blue' ? b > 110 && b > r + 50 && b > g + 20 : wanted === 'red' ? r > 110 && r > 2 * g && r > 2 * b : r > 90 && g > 0.72 * r && g < 1.05 * r && b < 0.5 * g;
-        if (match) { n++; sum += x; }
+      for (let x = 0; x < width; x++) {
+        const i = 4 * (y * width + x);
+        if (matches(wanted, data[i]!, data[i + 1]!, data[i + 2]!)) { n++; sum += x; }
       }
     }
     return sum / n / scale;

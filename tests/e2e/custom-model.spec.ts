@@ -1,7 +1,7 @@
 import { expect, test, type Locator, type Page } from '@playwright/test';
 import * as THREE from 'three';
 import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
-import { findColour, laneGeometry, nextFrames, openApp, setTime, waitForColour } from './canvas';
+import { findColour, installPixelHelpers, laneGeometry, nextFrames, openApp, setTime, waitForColour } from './canvas';
 
 // Node has Blob but no FileReader; GLTFExporter's binary mode needs only readAsArrayBuffer.
 if (typeof globalThis.FileReader === 'undefined') {
@@ -28,14 +28,9 @@ async function crateGlb(): Promise<number[]> {
 
 async function greenPixels(page: Page): Promise<number> {
   await nextFrames(page, 2);
+  await installPixelHelpers(page);
   return page.evaluate(() => {
-    const canvas = document.querySelector('.viewport canvas') as HTMLCanvasElement;
-    const copy = document.createElement('canvas');
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const context = copy.getContext('2d')!;
-    context.drawImage(canvas, 0, 0);
-    const { data } = context.getImageData(0, 0, copy.width, copy.height);
+    const { data } = window.__swayPixels!.viewport();
     let count = 0;
     for (let i = 0; i < data.length; i += 4) if (data[i + 1]! > 90 && data[i + 1]! > data[i]! + 40 && data[i + 1]! > data[i + 2]! + 40) count++;
     return count;

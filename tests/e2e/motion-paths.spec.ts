@@ -1,7 +1,7 @@
 // Motion paths as a person uses them (issue 8): create a path from the inspector, see it on the
 // canvas, scrub and watch the ball follow it, edit its vertices with the mouse and keyboard, undo.
 import { expect, test, type Page } from '@playwright/test';
-import { findColour, nextFrames, openApp, setTime, type Blob2D } from './canvas';
+import { findColour, installPixelHelpers, nextFrames, openApp, setTime, type Blob2D } from './canvas';
 
 const inspector = (page: Page) => page.getByRole('complementary', { name: 'Inspector' });
 
@@ -30,25 +30,19 @@ interface GreenPixels {
 
 /** The highlighted path's green (line and handles) on the canvas, in CSS pixels. */
 async function findPath(page: Page): Promise<GreenPixels> {
+  await installPixelHelpers(page);
   return page.evaluate(() => {
-    const canvas = document.querySelector('.viewport canvas') as HTMLCanvasElement;
-    const copy = document.createElement('canvas');
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const context = copy.getContext('2d')!;
-    context.drawImage(canvas, 0, 0);
-    const { data } = context.getImageData(0, 0, copy.width, copy.height);
-    const scale = canvas.width / canvas.clientWidth;
+    const { data, width, height, scale } = window.__swayPixels!.viewport();
     const xs: number[] = [], ys: number[] = [];
-    const bits = new Uint8Array(Math.ceil((copy.width * copy.height) / 8));
-    for (let y = 0; y < copy.height; y++) {
-      for (let x = 0; x < copy.width; x++) {
-        const i = 4 * (y * copy.width + x);
+    const bits = new Uint8Array(Math.ceil((width * height) / 8));
+    for (let y = 0; y < height; y++) {
+      for (let x = 0; x < width; x++) {
+        const i = 4 * (y * width + x);
         const r = data[i]!, g = data[i + 1]!, b = data[i + 2]!;
         if (!(g > 140 && r < 90 && g > b + 25 && b > 80)) continue;
         xs.push(x / scale);
         ys.push(y / scale);
-        const bit = y * copy.width + x;
+        const bit = y * width + x;
         bits[bit >> 3]! |= 1 << (bit & 7);
       }
     }

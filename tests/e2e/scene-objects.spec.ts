@@ -2,29 +2,23 @@
 // and fields), hiding, duplicating and removing objects; the Objects panel names a clip's object;
 // a refused typed value goes back on blur; no deprecation warning at load.
 import { expect, test, type Page } from '@playwright/test';
-import { findColour, nextFrames, openApp, waitForColour } from './canvas';
+import { findColour, installPixelHelpers, nextFrames, openApp, waitForColour } from './canvas';
 
 const inspector = (page: Page) => page.getByRole('complementary', { name: 'Inspector' });
 const objects = (page: Page) => page.getByRole('complementary', { name: 'Objects' });
 
 /** The yellow of a new duck (#f2c230), lit. */
 async function findDuck(page: Page) {
+  await installPixelHelpers(page);
   return page.evaluate(() => {
-    const canvas = document.querySelector('.viewport canvas') as HTMLCanvasElement;
-    const copy = document.createElement('canvas');
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const context = copy.getContext('2d')!;
-    context.drawImage(canvas, 0, 0);
-    const { data } = context.getImageData(0, 0, copy.width, copy.height);
+    const { data, width, height, scale } = window.__swayPixels!.viewport();
     let count = 0, sx = 0, sy = 0;
-    for (let y = 0; y < copy.height; y++) for (let x = 0; x < copy.width; x++) {
-      const i = 4 * (y * copy.width + x);
+    for (let y = 0; y < height; y++) for (let x = 0; x < width; x++) {
+      const i = 4 * (y * width + x);
       const r = data[i]!, g = data[i + 1]!, b = data[i + 2]!;
       if (r > 150 && g > 110 && b < 90 && r - b > 100 && g > r * 0.6) { count++; sx += x; sy += y; }
     }
-    const scale = canvas.width / canvas.clientWidth;
-    const rect = canvas.getBoundingClientRect();
+    const rect = document.querySelector('.viewport canvas')!.getBoundingClientRect();
     return { count, x: rect.left + sx / count / scale, y: rect.top + sy / count / scale };
   });
 }

@@ -1,18 +1,14 @@
 import { expect, test, type Page } from '@playwright/test';
-import { openApp, openFile, setTime, nextFrames } from './canvas';
+import { installPixelHelpers, openApp, openFile, setTime, nextFrames } from './canvas';
 import demo from '../../src/io/demo-scene.json' with { type: 'json' };
 import { zlibSync } from 'fflate';
 
 /** The canvas as RGBA bytes (the renderer keeps its drawing buffer). */
 async function canvasPixels(page: Page): Promise<{ width: number; height: number; data: number[] }> {
+  await installPixelHelpers(page);
   return page.evaluate(() => {
-    const canvas = document.querySelector('.viewport canvas') as HTMLCanvasElement;
-    const copy = document.createElement('canvas');
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const context = copy.getContext('2d')!;
-    context.drawImage(canvas, 0, 0);
-    return { width: copy.width, height: copy.height, data: Array.from(context.getImageData(0, 0, copy.width, copy.height).data) };
+    const { width, height, data } = window.__swayPixels!.viewport();
+    return { width, height, data: Array.from(data) };
   });
 }
 
