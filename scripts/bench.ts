@@ -1,6 +1,6 @@
 // npm run bench: one line per figure, `name: median ms (min …, max …)`, per frame.
 // Built for Node by Vite (see package.json) so it runs the same TypeScript modules as the app.
-import { AnimationClip, AnimationMixer, Object3D, QuaternionKeyframeTrack, VectorKeyframeTrack } from 'three';
+import { AnimationClip, AnimationMixer, NumberKeyframeTrack, Object3D, QuaternionKeyframeTrack, VectorKeyframeTrack } from 'three';
 import { evaluate } from '../src/engine/evaluate';
 import { compileScene } from '../src/engine/compile';
 import { deformPositions, LATTICE_FLOATS, type LatticeBox } from '../src/engine/ffd';
@@ -42,8 +42,12 @@ function report(name: string, figure: Figure): void {
   console.log(`${name}: ${f(figure.median)} ms (min ${f(figure.min)}, max ${f(figure.max)})`);
 }
 
-/** The keyframe playback a user would otherwise build: the scene's transforms baked at its fps. */
-function bakeToMixer(doc: SceneDoc): AnimationMixer {
+/**
+ * The keyframe playback a user would otherwise build: the scene's transforms baked at its fps.
+ * With `lattices`, each object's 192 lattice offsets too, as one number track per object (the
+ * deformation the transforms alone leave out).
+ */
+function bakeToMixer(doc: SceneDoc, { lattices = false } = {}): AnimationMixer {
   const root = new Object3D();
   const { fps, duration } = doc.settings;
   const frames = Math.round(duration * fps) + 1;
@@ -51,21 +55,24 @@ function bakeToMixer(doc: SceneDoc): AnimationMixer {
   const positions = doc.objects.map(() => new Float32Array(frames * 3));
   const quaternions = doc.objects.map(() => new Float32Array(frames * 4));
   const scales = doc.objects.map(() => new Float32Array(frames * 3));
+  const offsets = doc.objects.map(() => new Float32Array(lattices ? frames * LATTICE_FLOATS : 0));
   for (let f = 0; f < frames; f++) {
     evaluate(doc, times[f]!).forEach((pose, o) => {
       pose.position.toArray(positions[o]!, f * 3);
       pose.quaternion.toArray(quaternions[o]!, f * 4);
       pose.scale.toArray(scales[o]!, f * 3);
+      if (lattices) offsets[o]!.set(pose.lattice, f * LATTICE_FLOATS);
     });
   }
   const tracks = doc.objects.flatMap((object, o) => {
-    const node = new Object3D();
+    const node = Object.assign(new Object3D(), { lattice: new Array<number>(LATTICE_FLOATS).fill(0) });
     node.name = object.id;
     root.add(node);
     return [
       new VectorKeyframeTrack(`${object.id}.position`, times, positions[o]!),
       new QuaternionKeyframeTrack(`${object.id}.quaternion`, times, quaternions[o]!),
       new VectorKeyframeTrack(`${object.id}.scale`, times, scales[o]!),
+      ...(lattices ? [new NumberKeyframeTrack(`${object.id}.lattice`, times, offsets[o]!)] : []),
     ];
   });
   const mixer = new AnimationMixer(root);
@@ -102,6 +109,14 @@ const principlesTime = frameTime(principles);
 const [principlesFigure, principlesMixer] = measure([(i) => evaluate(principles, principlesTime(i)), () => mixer.update(1 / stress.settings.fps)]);
 report('evaluate principles stress', principlesFigure!);
 console.log(`# evaluate principles stress / mixer stress: ${(principlesFigure!.median / principlesMixer!.median).toFixed(2)}× (medians, same run)`);
+
+// For scale, not a target: keyframe playback of the stress scene's lattices as well as its
+// transforms (what the transform-only mixer above leaves out). Measured alone, after the others:
+// its 23 MB of keyframes would crowd the cache of whatever ran beside it.
+report('mixer stress with lattices', measure([(() => {
+  const withLattices = bakeToMixer(stress, { lattices: true });
+  return () => withLattices.update(1 / stress.settings.fps);
+})()])[0]!);
 
 /**
  * Heap growth over 10,000 evaluations after a warm-up and a collection: the per-frame loop must
