@@ -28,6 +28,8 @@ export interface UiState {
   /** Selected objects (several, for grouping); the first is the one the inspector shows. */
   selectedObjectIds: string[];
   selectedClipIds: string[];
+  /** The group whose row was selected in the timeline (its clusters show in the node graph); null once an object is selected. */
+  selectedGroupId: string | null;
   /** The track whose cluster was selected in the node graph (its clips are selected with it); null after any other selection. */
   selectedTrackId: string | null;
   /** Whether the node graph panel is open beside the timeline. */
@@ -58,6 +60,8 @@ export interface UiState {
   selectVertex(vertex: PathVertex | null): void;
   setWorkingPlane(plane: WorkingPlane): void;
   selectObject(id: string | null, additive?: boolean): void;
+  /** Selects a group's row: no objects or clips, and the group's clusters in the node graph. */
+  selectGroup(id: string): void;
   /** Selected clips; the first is the active one, which the inspector shows. */
   selectClips(ids: string[], additive?: boolean): void;
   /** Makes a selected clip the active one without changing the selection. */
@@ -75,6 +79,7 @@ const toggledToFront = (list: string[], id: string) => (list.includes(id) ? list
 export const useUi = create<UiState>()((set, get) => ({
   selectedObjectIds: [],
   selectedClipIds: [],
+  selectedGroupId: null,
   selectedTrackId: null,
   showGraph: false,
   setShowGraph(showGraph) {
@@ -109,9 +114,12 @@ export const useUi = create<UiState>()((set, get) => ({
     set({ workingPlane });
   },
   selectObject(id, additive = false) {
-    if (id === null) set({ selectedObjectIds: [], selectedClipIds: [], selectedVertex: null, selectedTrackId: null });
-    else if (additive) set({ selectedObjectIds: toggled(get().selectedObjectIds, id) });
-    else set({ selectedObjectIds: [id], selectedClipIds: [], selectedTrackId: null });
+    if (id === null) set({ selectedObjectIds: [], selectedClipIds: [], selectedVertex: null, selectedTrackId: null, selectedGroupId: null });
+    else if (additive) set({ selectedObjectIds: toggled(get().selectedObjectIds, id), selectedGroupId: null });
+    else set({ selectedObjectIds: [id], selectedClipIds: [], selectedTrackId: null, selectedGroupId: null });
+  },
+  selectGroup(selectedGroupId) {
+    set({ selectedGroupId, selectedObjectIds: [], selectedClipIds: [], selectedVertex: null, selectedTrackId: null });
   },
   selectClips(ids, additive = false) {
     if (!additive) set({ selectedClipIds: ids, selectedTrackId: null });

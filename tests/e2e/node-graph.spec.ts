@@ -222,3 +222,35 @@ test('a custom "wing flap" (Bend Deformation, a wave-shaped curve, Figure 8e) ma
   await page.keyboard.press('Control+z');
   await expect(graph(page).getByTestId('graph-status')).toHaveText('Shared by 2 tracks');
 });
+
+test('selecting a group’s row shows the group’s clusters, as selecting an object’s row shows the object’s', async ({ page }) => {
+  await openApp(page);
+  const objects = page.getByRole('complementary', { name: 'Objects' });
+  await objects.getByRole('button', { name: /^Ball/ }).click();
+  await objects.getByRole('button', { name: /^Fish/ }).click({ modifiers: ['Shift'] });
+  await page.getByRole('button', { name: 'Group', exact: true }).click();
+  await page.getByRole('button', { name: 'Add clip to Group 1' }).click();
+  await page.getByRole('menuitem', { name: 'Scale' }).click();
+  await page.getByRole('button', { name: 'Node graph' }).click();
+
+  const rowName = (name: string) => page.locator('.row-name', { hasText: new RegExp(`^${name}$`) });
+  await rowName('Ball').click();
+  await expect(graph(page).getByRole('heading')).toHaveText('Node graph — Ball');
+  const groupRow = page.locator('.row-header').filter({ has: rowName('Group 1') });
+  await expect(groupRow).not.toHaveClass(/selected/);
+
+  await rowName('Group 1').click();
+  await expect(graph(page).getByRole('heading')).toHaveText('Node graph — Group 1');
+  await expect(groupRow).toHaveClass(/selected/);
+  await expect(graph(page).getByText('1 cluster', { exact: true })).toBeVisible();
+  await expect(graph(page).locator('.cluster-header')).toHaveCount(1);
+  await expect(graph(page).locator('.cluster-header .cluster-title')).toHaveText('Scale — Group 1');
+  await expect(page.getByTestId('selection')).toHaveText('Selected: group Group 1');
+  // Its cluster's nodes are drawn: Animation → Scale → Effect.
+  await expect(graph(page).locator('[data-node-kind="action"][data-action="scale"]')).toBeVisible();
+
+  // Selecting an object again leaves the group.
+  await rowName('Fish').click();
+  await expect(graph(page).getByRole('heading')).toHaveText('Node graph — Fish');
+  await expect(groupRow).not.toHaveClass(/selected/);
+});

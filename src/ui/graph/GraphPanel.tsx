@@ -33,10 +33,11 @@ import { graphView, parseFlowId, type ClusterInfo, type FlowNode } from './graph
 const nodeTypes = { animation: AnimationNode, action: ActionNode, effect: EffectNode, cluster: ClusterHeader };
 const HEADER_HEIGHT = 44;
 
-/** Whose clusters the panel shows: the active clip's track's target, else the selected object. */
-function panelTarget(doc: SceneDoc, selectedClipIds: readonly string[], objectId: string | null): Target | null {
+/** Whose clusters the panel shows: the active clip's track's target, else the selected group's row, else the selected object. */
+function panelTarget(doc: SceneDoc, selectedClipIds: readonly string[], groupId: string | null, objectId: string | null): Target | null {
   const active = selectedClipIds[0] && findClip(doc, selectedClipIds[0]);
   if (active) return active.track.target;
+  if (groupId && doc.groups.some((g) => g.id === groupId)) return { kind: 'group', id: groupId };
   return objectId && doc.objects.some((o) => o.id === objectId) ? { kind: 'object', id: objectId } : null;
 }
 
@@ -44,8 +45,9 @@ export function GraphPanel() {
   const doc = useScene((state) => state.doc);
   const selectedClipIds = useUi((state) => state.selectedClipIds);
   const selectedTrackId = useUi((state) => state.selectedTrackId);
+  const groupId = useUi((state) => state.selectedGroupId);
   const objectId = useUi((state) => state.selectedObjectIds[0] ?? null);
-  const target = panelTarget(doc, selectedClipIds, objectId);
+  const target = panelTarget(doc, selectedClipIds, groupId, objectId);
   const view = useMemo(() => graphView(doc, target, selectedClipIds, selectedTrackId), [doc, target?.kind, target?.id, selectedClipIds, selectedTrackId]);
   const [nodes, setNodes] = useState<FlowNode[]>(view.nodes);
   // The document is the truth: a new view replaces the nodes, keeping which of them are selected,
@@ -135,7 +137,7 @@ export function GraphPanel() {
         <GraphSummary clusters={view.clusters} />
       </header>
       {!target ? (
-        <p className="hint graph-empty">Select an object or a clip to see its node clusters.</p>
+        <p className="hint graph-empty">Select an object, a group or a clip to see its node clusters.</p>
       ) : view.clusters.length === 0 ? (
         <p className="hint graph-empty">{targetName(doc, target)} has no tracks yet: drop a preset onto its row of the timeline.</p>
       ) : (

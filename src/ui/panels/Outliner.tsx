@@ -61,6 +61,7 @@ function SelectionText() {
   const doc = useScene((state) => state.doc);
   const objectIds = useUi((state) => state.selectedObjectIds);
   const clipIds = useUi((state) => state.selectedClipIds);
+  const groupId = useUi((state) => state.selectedGroupId);
   let text = 'Nothing selected';
   const clips = clipIds.map((id) => findClip(doc, id)).filter((c) => c !== null);
   if (clips.length === 1) {
@@ -69,6 +70,8 @@ function SelectionText() {
   } else if (clips.length > 1) {
     const owners = [...new Set(clips.map(({ track }) => targetName(doc, track.target)))];
     text = `Selected: ${clips.length} clips of ${owners.join(', ')}`;
+  } else if (groupId && doc.groups.some((g) => g.id === groupId)) {
+    text = `Selected: group ${targetName(doc, { kind: 'group', id: groupId })}`;
   } else if (objectIds.length) {
     text = `Selected: ${objectIds.map((id) => doc.objects.find((o) => o.id === id)?.name ?? id).join(', ')}`;
   }

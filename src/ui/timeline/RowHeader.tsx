@@ -65,8 +65,8 @@ export function RowHeader({ row, collapsed, selected }: Props) {
         {isGroup && <span className="group-badge">group</span>}
         <span
           className="row-name"
-          title={isGroup ? `Group: ${row.detail}. Double-click to rename` : 'Double-click to rename'}
-          onClick={(event) => !isGroup && useUi.getState().selectObject(row.id, event.shiftKey)}
+          title={isGroup ? `Group: ${row.detail}. Click to select, double-click to rename` : 'Double-click to rename'}
+          onClick={(event) => (isGroup ? useUi.getState().selectGroup(row.id) : useUi.getState().selectObject(row.id, event.shiftKey))}
           onDoubleClick={() => setEditing(true)}
         >
           {row.name}

@@ -46,6 +46,7 @@ export function Timeline() {
   const zoomAnchor = useUi((state) => state.zoomAnchor);
   const selectedClipIds = useUi((state) => state.selectedClipIds);
   const selectedObjectIds = useUi((state) => state.selectedObjectIds);
+  const selectedGroupId = useUi((state) => state.selectedGroupId);
   const collapsed = useUi((state) => state.collapsedRows);
   const rows = useMemo(() => timelineRows({ objects, groups, tracks }), [objects, groups, tracks]);
   const body = useRef<HTMLDivElement>(null);
@@ -115,7 +116,7 @@ export function Timeline() {
             return (
               <div key={`${row.target.kind}:${row.id}`} className={`tl-group ${row.target.kind}-group`}>
                 <div className="tl-row object-row" data-drop-row={row.id} data-target-kind={row.target.kind}>
-                  <RowHeader row={row} collapsed={isCollapsed} selected={row.target.kind === 'object' && selectedObjectIds.includes(row.id)} />
+                  <RowHeader row={row} collapsed={isCollapsed} selected={row.target.kind === 'object' ? selectedObjectIds.includes(row.id) : selectedGroupId === row.id} />
                   <div className="tl-lane summary" data-lane>
                     {row.target.kind === 'object' && <ContactMarkers objectId={row.id} zoom={zoom} />}
                     {isCollapsed &&
