@@ -33,14 +33,21 @@ export interface SceneState {
   past: HistoryEntry[];
   /** Steps to redo, next first; each holds the document after it. */
   future: HistoryEntry[];
-  /** The document when the running gesture began; null outside gestures. */
+  /** The document when the running gesture began (what its undo step restores); null outside gestures. */
   gestureBase: SceneDoc | null;
+  /** What the gesture's previews edit: the base, or the base once prepared (see beginGesture). */
+  gestureStart: SceneDoc | null;
   gestureLabel: string;
   loadReport: LoadReport | null;
   /** Applies a document edit as one undo step named `label`. */
   apply(edit: Edit, label?: string): void;
-  /** Starts a gesture; `preview` then shows edits of the document as it was at this moment. */
-  beginGesture(label?: string): void;
+  /**
+   * Starts a gesture; `preview` then shows edits of the document as it was at this moment, after
+   * `prepare` if given: a change every preview needs (a preset's cluster made the track's own
+   * graph), made once rather than at every pointer move, so what it changes keeps its identity
+   * through the drag. It shows with the first preview and is part of the gesture's one undo step.
+   */
+  beginGesture(label?: string, prepare?: Edit): void;
   preview(edit: Edit): void;
   /** Ends the gesture: its last preview becomes one undo step (none if nothing changed). */
   commitGesture(): void;
@@ -62,6 +69,7 @@ export const useScene = create<SceneState>()((set, get) => ({
   past: [],
   future: [],
   gestureBase: null,
+  gestureStart: null,
   gestureLabel: DEFAULT_LABEL,
   loadReport: null,
   apply(edit, label = DEFAULT_LABEL) {
@@ -71,22 +79,24 @@ export const useScene = create<SceneState>()((set, get) => ({
     if (next === doc) return;
     set({ doc: next, past: pushed(past, doc, label), future: [] });
   },
-  beginGesture(label = DEFAULT_LABEL) {
-    if (!get().gestureBase) set({ gestureBase: get().doc, gestureLabel: label });
+  beginGesture(label = DEFAULT_LABEL, prepare) {
+    if (get().gestureBase) return;
+    const { doc } = get();
+    set({ gestureBase: doc, gestureStart: prepare ? prepare(doc) : doc, gestureLabel: label });
   },
   preview(edit) {
-    const { gestureBase } = get();
-    if (gestureBase) set({ doc: edit(gestureBase) });
+    const { gestureStart } = get();
+    if (gestureStart) set({ doc: edit(gestureStart) });
   },
   commitGesture() {
     const { gestureBase, gestureLabel, doc, past } = get();
     if (!gestureBase) return;
-    if (doc === gestureBase) set({ gestureBase: null });
-    else set({ gestureBase: null, past: pushed(past, gestureBase, gestureLabel), future: [] });
+    if (doc === gestureBase) set({ gestureBase: null, gestureStart: null });
+    else set({ gestureBase: null, gestureStart: null, past: pushed(past, gestureBase, gestureLabel), future: [] });
   },
   cancelGesture() {
     const { gestureBase } = get();
-    if (gestureBase) set({ doc: gestureBase, gestureBase: null });
+    if (gestureBase) set({ doc: gestureBase, gestureBase: null, gestureStart: null });
   },
   undo() {
     get().commitGesture();

@@ -10,7 +10,7 @@ const ballName = () => store().doc.objects.find((o) => o.id === 'ball')!.name;
 const clipStart = (id: string) => store().doc.tracks.flatMap((t) => t.clips).find((c) => c.id === id)!.start;
 
 describe('undo and redo', () => {
-  beforeEach(() => useScene.setState({ doc: loadDemoScene(), past: [], future: [], gestureBase: null }));
+  beforeEach(() => useScene.setState({ doc: loadDemoScene(), past: [], future: [], gestureBase: null, gestureStart: null }));
 
   it('undoes and redoes a sequence of edits in order', () => {
     store().apply((doc) => renameObject(doc, 'ball', 'One'));
@@ -61,6 +61,32 @@ describe('undo and redo', () => {
     expect(clipStart('fish-bend-2')).toBe(1.5);
     store().beginGesture();
     store().commitGesture();
+    expect(store().past).toHaveLength(0);
+  });
+
+  it('a prepared drag makes its preparation once: what it changed keeps its identity through the previews, and it undoes with the drag', () => {
+    const before = store().doc;
+    let prepared = 0;
+    store().beginGesture('move curve point', (doc) => {
+      prepared++;
+      return renameObject(doc, 'ball', 'Prepared');
+    });
+    expect(store().doc).toBe(before); // nothing shows until the first preview
+    store().preview((doc) => moveClips(doc, ['fish-bend-2'], 0.1));
+    const objects = store().doc.objects;
+    store().preview((doc) => moveClips(doc, ['fish-bend-2'], 0.2));
+    expect(store().doc.objects).toBe(objects);
+    expect(prepared).toBe(1);
+    expect(ballName()).toBe('Prepared');
+    expect(clipStart('fish-bend-2')).toBeCloseTo(1.7, 9);
+    store().commitGesture();
+    expect(store().past).toHaveLength(1);
+    store().undo();
+    expect(store().doc).toBe(before);
+    // A prepared drag without a preview leaves no step.
+    store().beginGesture('move curve point', (doc) => renameObject(doc, 'ball', 'Prepared'));
+    store().commitGesture();
+    expect(store().doc).toBe(before);
     expect(store().past).toHaveLength(0);
   });
 

@@ -144,7 +144,7 @@ describe('scene edits', () => {
 });
 
 describe('history labels', () => {
-  beforeEach(() => useScene.setState({ doc: loadDemoScene(), past: [], future: [], gestureBase: null }));
+  beforeEach(() => useScene.setState({ doc: loadDemoScene(), past: [], future: [], gestureBase: null, gestureStart: null }));
 
   it('undo and redo return the label of the step they undid or redid', () => {
     const store = () => useScene.getState();

@@ -7,7 +7,7 @@ import { memo, useMemo, useRef, type PointerEvent } from 'react';
 import { evaluateCurve, packCurve } from '../../engine/curve';
 import type { CurvePoint } from '../../engine/schema';
 import { addCurvePoint, moveCurvePoint, removeCurvePoint, setCurveTangent, type CurveRules } from '../../store/curve-edits';
-import { setAnimationCurve } from '../../store/graph-edits';
+import { ownGraph, setAnimationCurve } from '../../store/graph-edits';
 import { useScene } from '../../store/scene-store';
 
 const WIDTH = 190;
@@ -77,13 +77,16 @@ export const CurveEditor = memo(function CurveEditor({ trackId, nodeId, points, 
     return [(x - PAD.left) / INNER_W, r.high - ((y - PAD.top) / INNER_H) * (r.high - r.low)];
   };
   const commit = (next: CurvePoint[]) => useScene.getState().preview((doc) => setAnimationCurve(doc, trackId, nodeId, next));
+  // A preset track gets its own graph once, as the drag starts, not at every pointer move: the
+  // tracks then stay as they are through the drag, and only what draws the curve re-renders.
+  const beginDrag = (label: string) => useScene.getState().beginGesture(label, (doc) => ownGraph(doc, trackId)?.doc ?? doc);
 
   const onGrab = (grab: Grab) => (event: PointerEvent<SVGElement>) => {
     if (!editable || event.button !== 0) return;
     event.stopPropagation();
     svg.current!.setPointerCapture(event.pointerId);
     drag.current = { grab, range, base: points };
-    useScene.getState().beginGesture(grab.kind === 'point' ? 'move curve point' : 'change curve tangent');
+    beginDrag(grab.kind === 'point' ? 'move curve point' : 'change curve tangent');
   };
   const onPointerMove = (event: PointerEvent<SVGSVGElement>) => {
     const state = drag.current;
@@ -108,7 +111,7 @@ export const CurveEditor = memo(function CurveEditor({ trackId, nodeId, points, 
     const { points: added, index } = addCurvePoint(points, t);
     if (index < 0) return;
     svg.current!.setPointerCapture(event.pointerId);
-    useScene.getState().beginGesture('add curve point');
+    beginDrag('add curve point');
     drag.current = { grab: { kind: 'point', index }, range, base: added };
     commit(moveCurvePoint(added, index, t, v, rules));
   };

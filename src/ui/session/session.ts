@@ -50,7 +50,7 @@ export function refreshRecent(): void {
 /** Puts a restored document in place with no undo history (it is a new session of it). */
 function replaceDocument(doc: SceneDoc): void {
   useScene.getState().commitGesture();
-  useScene.setState({ doc, past: [], future: [], gestureBase: null });
+  useScene.setState({ doc, past: [], future: [], gestureBase: null, gestureStart: null });
   useUi.getState().selectObject(null);
 }
 
