@@ -1,6 +1,8 @@
 // Keeps the event markers up to date with the document: each new document is sent to the sweep
 // worker, and its markers are cached per document (an undo finds its markers at once). While a
-// sweep runs, the timeline keeps showing the last markers.
+// sweep runs, the timeline keeps showing the last markers. A drag (a gesture) changes the document
+// at every pointer move: it is swept once, on drop, so that the sweep does not take a core from
+// the drag on every move (the last markers show meanwhile, marked stale).
 import type { ContactMarker } from '../../engine/collision/sweep';
 import type { SceneDoc } from '../../engine/schema';
 import { useContacts } from '../../store/contacts';
@@ -24,8 +26,10 @@ export function watchContacts(): () => void {
     if (markers) useContacts.setState({ markers, sweptDoc: doc, sweeping: false, error: null });
     return markers !== undefined;
   };
+  let lastRequested: SceneDoc | null = null;
   const request = (doc: SceneDoc) => {
-    if (show(doc)) return;
+    if (show(doc) || doc === lastRequested) return;
+    lastRequested = doc;
     const id = nextId++;
     requested.set(id, doc);
     worker.postMessage({ id, doc } satisfies SweepRequest);
@@ -48,7 +52,11 @@ export function watchContacts(): () => void {
 
   request(useScene.getState().doc);
   const stop = useScene.subscribe((state, previous) => {
-    if (state.doc !== previous.doc) request(state.doc);
+    if (state.gestureBase) {
+      if (state.doc !== previous.doc && !useContacts.getState().sweeping) useContacts.setState({ sweeping: true });
+      return;
+    }
+    if (state.doc !== previous.doc || previous.gestureBase) request(state.doc);
   });
   return () => {
     stop();
