@@ -6,7 +6,7 @@ import demoScene from '../../src/io/demo-scene.json';
 import { clipCurve } from '../../src/engine/evaluate';
 import { moveGraphNode, removeEdges, setAnimationCurve, trackGraph } from '../../src/store/graph-edits';
 import { patchClipsEasing } from '../../src/store/multi-clip-edits';
-import { graphView, NODE_WIDTH, parseFlowId, type AnimationFlowNode } from '../../src/ui/graph/graph-view';
+import { animationCurve, graphView, NODE_WIDTH, parseFlowId, type AnimationFlowNode } from '../../src/ui/graph/graph-view';
 import { restore } from './helpers/scene';
 
 const doc = restore(demoScene);
@@ -16,9 +16,9 @@ describe('the graph panel’s view of an object', () => {
   it('lays out one cluster per track, Animation → Action → Effect left to right, in bands that do not overlap', () => {
     const view = graphView(doc, fish, [], null);
     const tracks = doc.tracks.filter((t) => t.target.id === 'fish');
-    expect(view.clusters.map((c) => c.track.id)).toEqual(tracks.map((t) => t.id));
+    expect(view.clusters.map((c) => c.trackId)).toEqual(tracks.map((t) => t.id));
     const bands = view.clusters.map((cluster) => {
-      const nodes = view.nodes.filter((n) => n.type !== 'cluster' && parseFlowId(n.id).trackId === cluster.track.id);
+      const nodes = view.nodes.filter((n) => n.type !== 'cluster' && parseFlowId(n.id).trackId === cluster.trackId);
       expect(nodes.map((n) => n.type)).toEqual(['animation', 'action', 'effect']);
       const xs = nodes.map((n) => n.position.x);
       expect(xs[0]! + NODE_WIDTH.animation).toBeLessThan(xs[1]!);
@@ -33,8 +33,8 @@ describe('the graph panel’s view of an object', () => {
     const action = trackGraph(doc, arc).nodes.find((n) => n.kind === 'action')!;
     const moved = moveGraphNode(doc, arc.id, action.id, { x: 260, y: 30 });
     const view = graphView(moved, fish, [arc.clips[0]!.id], null);
-    expect(view.clusters.filter((c) => c.highlighted).map((c) => c.track.id)).toEqual([arc.id]);
-    const cluster = view.clusters.find((c) => c.track.id === arc.id)!;
+    expect(view.clusters.filter((c) => c.highlighted).map((c) => c.trackId)).toEqual([arc.id]);
+    const cluster = view.clusters.find((c) => c.trackId === arc.id)!;
     const node = view.nodes.find((n) => n.id === `${arc.id}|${action.id}`)!;
     expect(node.position.x).toBe(260);
     expect(node.position.y - cluster.top).toBeGreaterThan(30); // below the cluster's heading
@@ -65,8 +65,9 @@ describe('the inspector and the graph read one document', () => {
     const clip = bend.clips[0]!;
     const eased = patchClipsEasing(doc, [clip.id], { mode: 'slowOut', startSpeed: 3 });
     const animation = (d: typeof doc) => graphView(d, fish, [clip.id], null).nodes.find((n): n is AnimationFlowNode => n.type === 'animation' && parseFlowId(n.id).trackId === bend.id)!;
-    expect(animation(eased).data.shown[0]!.outTangent).toBe(3);
     const nodeId = animation(eased).data.nodeId;
+    const shown = (d: typeof doc) => animationCurve(d, bend.id, nodeId, clip.id)!.shown;
+    expect(shown(eased)[0]!.outTangent).toBe(3);
     const points = [
       { time: 0, value: 0, inTangent: 0, outTangent: 0 },
       { time: 0.5, value: 0.9, inTangent: 0, outTangent: 0 },
@@ -77,6 +78,6 @@ describe('the inspector and the graph read one document', () => {
     const plot = clipCurve(drawn, track, track.clips[0]!);
     expect(plot.map((p) => [p.time, p.value])).toEqual([[0, 0], [0.5, 0.9], [1, 1]]);
     expect(plot[0]!.outTangent).toBe(3); // the clip's Easing still sets the end tangent of a preset
-    expect(animation(drawn).data.shown).toEqual(plot);
+    expect(shown(drawn)).toEqual(plot);
   });
 });

@@ -4,11 +4,13 @@
 // and the Action nodes of the registry to add. Clicking it selects the track.
 import { memo, useState } from 'react';
 import type { NodeProps } from '@xyflow/react';
+import type { SceneDoc } from '../../engine/schema';
 import { effectNodeOf } from '../../engine/cluster';
 import { ACTION_TYPES, actionModule, effectModule } from '../../engine/registry';
 import { addActionNode, assignGraph, graphUsers, makeGraphUnique, renameGraph, trackGraph } from '../../store/graph-edits';
 import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';
+import { useSceneValue } from '../hooks/useSceneValue';
 import { trackLabel } from '../timeline/track-label';
 import { targetName } from '../timeline/rows';
 import type { HeaderFlowNode } from './graph-view';
@@ -36,44 +38,61 @@ function NameField({ trackId, name }: { trackId: string; name: string }) {
   );
 }
 
-export const ClusterHeader = memo(function ClusterHeader({ data }: NodeProps<HeaderFlowNode>) {
-  const doc = useScene((state) => state.doc);
-  const [adding, setAdding] = useState(false);
-  const track = doc.tracks.find((t) => t.id === data.trackId);
+/** What a cluster's heading shows, as plain data: a curve drag in the cluster changes none of it. */
+function clusterHeading(doc: SceneDoc, trackId: string) {
+  const track = doc.tracks.find((t) => t.id === trackId);
   if (!track) return null;
   const graph = trackGraph(doc, track);
   const own = track.graphId === graph.id;
   const users = own ? graphUsers(doc, graph.id).length : 1;
-  const others = doc.graphs.filter((g) => g.id !== track.graphId && effectNodeOf(g));
-  const apply = useScene.getState().apply;
-  const select = () => useUi.getState().selectTrack(track.id, track.clips.map((c) => c.id));
   const custom = effectModule(track.stylization).custom === true;
+  return {
+    title: `${trackLabel(doc, track)} — ${targetName(doc, track.target)}`,
+    status: !own ? 'Preset cluster' : users > 1 ? `Shared by ${users} tracks` : custom ? 'Custom stylization' : 'Own graph',
+    named: own || custom,
+    name: graph.name,
+    users,
+    /** Graphs of other tracks it could run instead (Figure 8f). */
+    others: doc.graphs.filter((g) => g.id !== track.graphId && effectNodeOf(g)).map((g) => ({ id: g.id, label: `${g.name} (${graphUsers(doc, g.id).length} tracks)` })),
+    /** Below the lowest node, where an added Action node goes. */
+    nextNodeY: Math.max(0, ...graph.nodes.map((n) => n.position.y)) + 210,
+  };
+}
+
+export const ClusterHeader = memo(function ClusterHeader({ data }: NodeProps<HeaderFlowNode>) {
+  const trackId = data.trackId;
+  const heading = useSceneValue((doc) => clusterHeading(doc, trackId));
+  const [adding, setAdding] = useState(false);
+  if (!heading) return null;
+  const apply = useScene.getState().apply;
+  const select = () => {
+    const track = useScene.getState().doc.tracks.find((t) => t.id === trackId);
+    if (track) useUi.getState().selectTrack(trackId, track.clips.map((c) => c.id));
+  };
   return (
-    <div className={`cluster-header${data.highlighted ? ' highlighted' : ''}`} data-track-id={track.id} onClick={select}>
-      <strong className="cluster-title">
-        {trackLabel(doc, track)} — {targetName(doc, track.target)}
-      </strong>
+    <div className={`cluster-header${data.highlighted ? ' highlighted' : ''}`} data-track-id={trackId} onClick={select}>
+      <strong className="cluster-title">{heading.title}</strong>
       <span className="cluster-status" data-testid="graph-status">
-        {!own ? 'Preset cluster' : users > 1 ? `Shared by ${users} tracks` : custom ? 'Custom stylization' : 'Own graph'}
+        {heading.status}
       </span>
-      {(own || custom) && <NameField key={graph.name} trackId={track.id} name={graph.name} />}
-      {users > 1 && (
-        <button type="button" className="small nodrag" onClick={(event) => { event.stopPropagation(); apply((d) => makeGraphUnique(d, track.id), 'make graph unique'); }}>
+      {heading.named && <NameField key={heading.name} trackId={trackId} name={heading.name} />}
+      {heading.users > 1 && (
+        <button type="button" className="small nodrag" onClick={(event) => { event.stopPropagation(); apply((d) => makeGraphUnique(d, trackId), 'make graph unique'); }}>
           Make unique
         </button>
       )}
-      {others.length > 0 && (
+      {heading.others.length > 0 && (
         <select
           className="nodrag"
           aria-label="Use the graph of"
           value=""
           onClick={(event) => event.stopPropagation()}
-          onChange={(event) => apply((d) => assignGraph(d, track.id, event.target.value), 'share graph')}
+          onChange={(event) => apply((d) => assignGraph(d, trackId, event.target.value), 'share graph')}
         >
           <option value="">Use graph…</option>
-          {others.map((g) => (
+          {heading.others.map((g) => (
             <option key={g.id} value={g.id}>
-              {g.name} ({graphUsers(doc, g.id).length} tracks)
+              {g.label}
             </option>
           ))}
         </select>
@@ -92,8 +111,7 @@ export const ClusterHeader = memo(function ClusterHeader({ data }: NodeProps<Hea
                 onClick={(event) => {
                   event.stopPropagation();
                   setAdding(false);
-                  const bottom = Math.max(0, ...graph.nodes.map((n) => n.position.y));
-                  apply((d) => addActionNode(d, track.id, action, { x: 250, y: bottom + 210 }).doc, `add ${actionModule(action).label} node`);
+                  apply((d) => addActionNode(d, trackId, action, { x: 250, y: heading.nextNodeY }).doc, `add ${actionModule(action).label} node`);
                 }}
               >
                 {actionModule(action).label}

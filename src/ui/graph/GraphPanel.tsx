@@ -22,6 +22,7 @@ import { findClip, type Target } from '../../store/edits';
 import { connectNodes, moveGraphNode, removeEdges, removeNodes, trackConnectionProblem } from '../../store/graph-edits';
 import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';
+import { useSceneValue } from '../hooks/useSceneValue';
 import { targetName } from '../timeline/rows';
 import { ActionNode } from './ActionNode';
 import { AnimationNode } from './AnimationNode';
@@ -42,13 +43,16 @@ function panelTarget(doc: SceneDoc, selectedClipIds: readonly string[], groupId:
 }
 
 export function GraphPanel() {
-  const doc = useScene((state) => state.doc);
   const selectedClipIds = useUi((state) => state.selectedClipIds);
   const selectedTrackId = useUi((state) => state.selectedTrackId);
   const groupId = useUi((state) => state.selectedGroupId);
   const objectId = useUi((state) => state.selectedObjectIds[0] ?? null);
-  const target = panelTarget(doc, selectedClipIds, groupId, objectId);
-  const view = useMemo(() => graphView(doc, target, selectedClipIds, selectedTrackId), [doc, target?.kind, target?.id, selectedClipIds, selectedTrackId]);
+  // Compared by substance: a curve drag changes no node's data here (the Animation node reads its
+  // curve itself), so the panel and React Flow do not re-render while it runs.
+  const { target, title, view } = useSceneValue((doc) => {
+    const target = panelTarget(doc, selectedClipIds, groupId, objectId);
+    return { target, title: target ? targetName(doc, target) : '', view: graphView(doc, target, selectedClipIds, selectedTrackId) };
+  });
   const [nodes, setNodes] = useState<FlowNode[]>(view.nodes);
   // The document is the truth: a new view replaces the nodes, keeping which of them are selected,
   // and keeping the very node object where nothing it shows changed, so React Flow re-renders only
@@ -82,7 +86,7 @@ export function GraphPanel() {
   }, [view.edges, selectedEdges]);
 
   const onNodesChange = useCallback((changes: NodeChange<FlowNode>[]) => setNodes((current) => applyNodeChanges(changes, current)), []);
-  const clusterTop = useCallback((trackId: string) => (view.clusters.find((c) => c.track.id === trackId)?.top ?? 0) + HEADER_HEIGHT, [view.clusters]);
+  const clusterTop = useCallback((trackId: string) => (view.clusters.find((c) => c.trackId === trackId)?.top ?? 0) + HEADER_HEIGHT, [view.clusters]);
 
   const onNodeDragStop: OnNodeDrag<FlowNode> = useCallback(
     (_event, _node, dragged) => {
@@ -133,13 +137,13 @@ export function GraphPanel() {
   return (
     <section className="graph-panel" aria-label="Node graph" onKeyDown={onKeyDown}>
       <header className="graph-panel-head">
-        <h2>Node graph{target ? ` — ${targetName(doc, target)}` : ''}</h2>
+        <h2>Node graph{target ? ` — ${title}` : ''}</h2>
         <GraphSummary clusters={view.clusters} />
       </header>
       {!target ? (
         <p className="hint graph-empty">Select an object, a group or a clip to see its node clusters.</p>
       ) : view.clusters.length === 0 ? (
-        <p className="hint graph-empty">{targetName(doc, target)} has no tracks yet: drop a preset onto its row of the timeline.</p>
+        <p className="hint graph-empty">{title} has no tracks yet: drop a preset onto its row of the timeline.</p>
       ) : (
         <ReactFlow<FlowNode, Edge>
           key={`${target.kind}:${target.id}`}
@@ -159,7 +163,7 @@ export function GraphPanel() {
           proOptions={{ hideAttribution: true }}
         >
           <Background gap={20} />
-          <FitToCluster trackId={view.clusters.find((c) => c.highlighted)?.track.id ?? null} nodeIds={view.nodes.map((n) => n.id)} />
+          <FitToCluster trackId={view.clusters.find((c) => c.highlighted)?.trackId ?? null} nodeIds={view.nodes.map((n) => n.id)} />
           <Controls showInteractive={false} position="bottom-right" />
         </ReactFlow>
       )}
@@ -173,7 +177,7 @@ function sameData(a: Record<string, unknown>, b: Record<string, unknown>): boole
 }
 
 function GraphSummary({ clusters }: { clusters: readonly ClusterInfo[] }) {
-  const incomplete = clusters.filter((c) => !c.resolution.ok).length;
+  const incomplete = clusters.filter((c) => !c.ok).length;
   return (
     <span className="graph-summary">
       {clusters.length} cluster{clusters.length === 1 ? '' : 's'}

@@ -1,16 +1,17 @@
 // What the node graph panel shows for a target (paper §4.1 "Node graph", Figure 1d): one cluster
 // per track, each in a band of its own, top to bottom in track order, with the nodes where the
 // document says (graph-local positions; a preset track shows its factory cluster as its first
-// edit will make it). Pure: the document and the selection in, React Flow nodes and edges out.
+// edit will make it). Pure: the document and the selection in, React Flow nodes and edges out, as
+// plain data the panel compares by substance. An Animation node's curve is not in it: the node
+// reads that itself (animationCurve), so a curve drag changes the one node, not the panel's view.
 import type { Edge, Node } from '@xyflow/react';
-import { effectNodeOf, resolveTrackCluster, type Resolution } from '../../engine/cluster';
+import { effectNodeOf, resolveTrackCluster, runningCluster, type Resolution } from '../../engine/cluster';
 import { easedCurvePoints } from '../../engine/curve';
 import { clipCurve } from '../../engine/evaluate';
 import { actionModule, effectModule, needsMotionPath, usesNodeCurve, type ActionType, type Stylization } from '../../engine/registry';
 import type { Clip, CurvePoint, NodeGraph, SceneDoc, Track } from '../../engine/schema';
 import type { Target } from '../../store/edits';
-import { graphUsers, trackGraph } from '../../store/graph-edits';
-import { trackLabel } from '../timeline/track-label';
+import { trackGraph } from '../../store/graph-edits';
 
 /** Node sizes the layout leaves room for (CSS sets the same widths). */
 export const NODE_WIDTH = { animation: 210, action: 170, effect: 170 } as const;
@@ -19,16 +20,11 @@ const BAND_GAP = 70;
 const HEADER_HEIGHT = 44;
 
 export interface ClusterInfo {
-  track: Track;
-  graph: NodeGraph;
-  /** Whether the graph is in the document (else the preset's factory cluster, shown as its first edit will make it). */
-  own: boolean;
-  /** How many tracks run the graph. */
-  users: number;
-  resolution: Resolution;
+  trackId: string;
+  /** Whether its cluster is complete (its clips run). */
+  ok: boolean;
   /** Flow y of the band's top; node positions are graph-local below it. */
   top: number;
-  label: string;
   highlighted: boolean;
 }
 
@@ -39,10 +35,6 @@ type NodeBase = {
 };
 
 type AnimationOwn = {
-  /** The node's own points (what an edit changes). */
-  points: readonly CurvePoint[];
-  /** What the node draws: for a preset, the points with the ends eased by the clip's Easing (or the preset's own curve). */
-  shown: readonly CurvePoint[];
   /** Whether the points can be edited here (a preset that builds its own curve ignores them). */
   editable: boolean;
   /** A preset's end points stay at (0, 0) and (1, 1) (its Easing sets their tangents). */
@@ -105,28 +97,41 @@ function easedOnce(points: readonly CurvePoint[], easing: Clip['easing']): reado
   return eased;
 }
 
-function animationData(doc: SceneDoc, track: Track, points: readonly CurvePoint[], activeClipId: string | null, resolution: Resolution): AnimationOwn {
+function animationData(track: Track, resolution: Resolution): AnimationOwn {
   const effect = effectModule(track.stylization);
-  const custom = effect.custom === true;
-  const editable = usesNodeCurve(track.stylization);
-  const clip = shownClip(track, activeClipId);
   const action = resolution.ok ? resolution.cluster.action : null;
   const timeInput = action !== null && action !== 'motionPath' && needsMotionPath(track.stylization, action);
-  if (custom) return { points, shown: points, editable: true, holdEnds: false, note: null, timeInput };
-  if (editable) {
-    const shown = clip ? easedOnce(points, clip.easing) : points;
-    return { points, shown, editable: true, holdEnds: true, note: 'Ends held at (0, 0) and (1, 1); Easing sets their tangents.', timeInput };
-  }
-  const shown = clip && resolution.ok ? clipCurve(doc, track, clip) : points;
-  return { points, shown, editable: false, holdEnds: true, note: `${effect.label} builds this curve from its clips. Set the Effect to Custom to draw your own.`, timeInput };
+  if (effect.custom) return { editable: true, holdEnds: false, note: null, timeInput };
+  if (usesNodeCurve(track.stylization)) return { editable: true, holdEnds: true, note: 'Ends held at (0, 0) and (1, 1); Easing sets their tangents.', timeInput };
+  return { editable: false, holdEnds: true, note: `${effect.label} builds this curve from its clips. Set the Effect to Custom to draw your own.`, timeInput };
+}
+
+export interface AnimationCurve {
+  /** The node's own points (what an edit changes). */
+  points: readonly CurvePoint[];
+  /** What the node draws: for a preset, the points with the ends eased by the clip's Easing (or the preset's own curve). */
+  shown: readonly CurvePoint[];
+}
+
+/** The curve an Animation node of a track's cluster edits and draws, or null when there is no such node. */
+export function animationCurve(doc: SceneDoc, trackId: string, nodeId: string, activeClipId: string | null): AnimationCurve | null {
+  const track = doc.tracks.find((t) => t.id === trackId);
+  const node = track && trackGraph(doc, track).nodes.find((n) => n.id === nodeId);
+  if (!track || node?.kind !== 'animation') return null;
+  const points = node.curve;
+  const effect = effectModule(track.stylization);
+  const clip = shownClip(track, activeClipId);
+  if (effect.custom || !clip) return { points, shown: points };
+  if (usesNodeCurve(track.stylization)) return { points, shown: easedOnce(points, clip.easing) };
+  return { points, shown: runningCluster(doc, track) ? clipCurve(doc, track, clip) : points };
 }
 
 export function graphView(doc: SceneDoc, target: Target | null, selectedClipIds: readonly string[], selectedTrackId: string | null): GraphView {
   if (!target) return { clusters: [], nodes: [], edges: [] };
   const tracks = doc.tracks.filter((t) => t.target.kind === target.kind && t.target.id === target.id);
   const selected = new Set(selectedClipIds);
-  const activeClipId = selectedClipIds[0] ?? null;
   const clusters: ClusterInfo[] = [];
+  const clusterGraphs: { track: Track; graph: NodeGraph; resolution: Resolution }[] = [];
   const nodes: FlowNode[] = [];
   const edges: Edge[] = [];
   let top = 0;
@@ -135,8 +140,8 @@ export function graphView(doc: SceneDoc, target: Target | null, selectedClipIds:
     const own = track.graphId === graph.id;
     const resolution = resolveTrackCluster(doc, own ? track : { ...track, graphId: null });
     const highlighted = selectedTrackId === track.id || track.clips.some((c) => selected.has(c.id));
-    const cluster: ClusterInfo = { track, graph, own, users: own ? graphUsers(doc, graph.id).length : 1, resolution, top, label: trackLabel(doc, track), highlighted };
-    clusters.push(cluster);
+    clusters.push({ trackId: track.id, ok: resolution.ok, top, highlighted });
+    clusterGraphs.push({ track, graph, resolution });
     const bandTop = top + HEADER_HEIGHT;
     nodes.push({ id: flowId(track.id, '#header'), type: 'cluster', position: { x: 0, y: top }, data: { trackId: track.id, highlighted }, zIndex: 10, draggable: false, selectable: false, deletable: false, connectable: false });
     const effectNode = effectNodeOf(graph);
@@ -148,7 +153,7 @@ export function graphView(doc: SceneDoc, target: Target | null, selectedClipIds:
       bottom = Math.max(bottom, node.position.y);
       const id = flowId(track.id, node.id);
       if (node.kind === 'animation') {
-        nodes.push({ id, type: 'animation', position, data: { ...base, ...animationData(doc, track, node.curve, activeClipId, resolution) }, deletable: true, dragHandle: '.node-title' });
+        nodes.push({ id, type: 'animation', position, data: { ...base, ...animationData(track, resolution) }, deletable: true, dragHandle: '.node-title' });
       } else if (node.kind === 'action') {
         nodes.push({ id, type: 'action', position, data: { ...base, action: node.action, label: actionModule(node.action).label, running: runningActionId === node.id }, deletable: true });
       } else {
@@ -161,10 +166,10 @@ export function graphView(doc: SceneDoc, target: Target | null, selectedClipIds:
     top = bandTop + bottom + NODE_HEIGHT + BAND_GAP;
   }
   // paper Figure 6: arc and staging take their time from the motion path's Animation node.
-  for (const cluster of clusters) {
+  for (const cluster of clusterGraphs) {
     const animation = nodes.find((n): n is AnimationFlowNode => n.type === 'animation' && n.data.trackId === cluster.track.id && n.data.timeInput);
     if (!animation) continue;
-    const source = clusters.find((c) => c.resolution.ok && c.resolution.cluster.action === 'motionPath' && !c.track.muted);
+    const source = clusterGraphs.find((c) => c.resolution.ok && c.resolution.cluster.action === 'motionPath' && !c.track.muted);
     const sourceNode = source && source.graph.nodes.find((n) => n.kind === 'animation' && source.graph.edges.some((e) => e.source === n.id));
     if (!source || !sourceNode) continue;
     edges.push({

@@ -1,10 +1,10 @@
 // paper §4.2.1 and §4.2.3: parameters every clip has — Clip Direction, Easing with its speeds
 // (Slow-in exposes End Speed, Slow-out Start Speed, None both), and the Animation Curve.
 import type { ResolvedCluster } from '../../engine/cluster';
-import type { Clip, CurvePoint, EasingMode } from '../../engine/schema';
+import type { Clip, EasingMode } from '../../engine/schema';
 import { isMixed, patchClipsEasing, setClipsDirection } from '../../store/multi-clip-edits';
 import { useScene } from '../../store/scene-store';
-import { CurvePlot } from './CurvePlot';
+import { ClipCurvePlot } from './CurvePlot';
 import { Section, SelectField, SliderField, type Option } from './ParamFields';
 import { SPEED_RANGE } from '../fields/ranges';
 
@@ -25,11 +25,8 @@ export function exposedSpeeds(mode: EasingMode): { start: boolean; end: boolean 
   return { start: mode === 'slowOut' || mode === 'none', end: mode === 'slowIn' || mode === 'none' };
 }
 
-/**
- * `clips`: the clips being edited, the active one first (its values are the ones shown); `curve`:
- * the active clip's Animation curve as it runs (engine clipCurve: Easing, and pauses from squash clips).
- */
-export function CommonSection({ clips, cluster, curve }: { clips: readonly Clip[]; cluster: ResolvedCluster; curve: readonly CurvePoint[] }) {
+/** `clips`: the clips being edited, the active one first (its values are the ones shown). */
+export function CommonSection({ clips, cluster }: { clips: readonly Clip[]; cluster: Pick<ResolvedCluster, 'custom'> }) {
   const clip = clips[0]!;
   const clipId = clip.id;
   const ids = clips.map((c) => c.id);
@@ -96,7 +93,7 @@ export function CommonSection({ clips, cluster, curve }: { clips: readonly Clip[
       )}
       <div className="field">
         <span className="field-label">Animation Curve</span>
-        <CurvePlot points={curve} direction={clip.direction} />
+        <ClipCurvePlot clipId={clipId} direction={clip.direction} />
       </div>
     </Section>
   );

@@ -1,8 +1,11 @@
 // paper §4.2.1, Figure 5: the Animation Curve, progress over a clip's local time, sampled from
 // the same packed curve the engine evaluates.
 import { useMemo } from 'react';
-import { evaluateCurve, packCurve } from '../../engine/curve';
+import { DEFAULT_CURVE, evaluateCurve, packCurve } from '../../engine/curve';
+import { clipCurve } from '../../engine/evaluate';
 import type { Clip, CurvePoint } from '../../engine/schema';
+import { findClip } from '../../store/edits';
+import { useSceneValue } from '../hooks/useSceneValue';
 
 const WIDTH = 220;
 const HEIGHT = 120;
@@ -50,4 +53,17 @@ export function CurvePlot({ points, direction }: { points: readonly CurvePoint[]
       </figcaption>
     </figure>
   );
+}
+
+/**
+ * A clip's Animation curve as it runs (engine clipCurve: its graph's curve, Easing, pauses from
+ * squash clips), following the document by itself: a curve drag in the node graph re-renders the
+ * plot, not the inspector around it.
+ */
+export function ClipCurvePlot({ clipId, direction }: { clipId: string; direction: Clip['direction'] }) {
+  const points = useSceneValue((doc) => {
+    const found = findClip(doc, clipId);
+    return found ? clipCurve(doc, found.track, found.clip) : DEFAULT_CURVE;
+  });
+  return <CurvePlot points={points} direction={direction} />;
 }

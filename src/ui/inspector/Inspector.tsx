@@ -5,13 +5,12 @@
 import type { SceneDoc } from '../../engine/schema';
 import { targetName } from '../timeline/rows';
 import { trackLabel } from '../timeline/track-label';
-import type { ClipLocation } from '../../store/edits';
 import { clipsOfActiveKind, isMixed } from '../../store/multi-clip-edits';
 import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';
+import { useSceneValue } from '../hooks/useSceneValue';
 import { runningCluster, trackCluster } from '../../engine/cluster';
 import { graphUsers } from '../../store/graph-edits';
-import { clipCurve } from '../../engine/evaluate';
 import { clipInactiveReason } from '../../engine/requirements';
 import { applyTiming } from './clip-edits';
 import { CommonSection } from './CommonSection';
@@ -21,26 +20,48 @@ import { durationRange, START_RANGE } from '../fields/ranges';
 import { PathSection } from './PathSection';
 import { StylizationSection } from './StylizationSection';
 
-function ClipInspector({ doc, locations, selectedCount }: { doc: SceneDoc; locations: ClipLocation[]; selectedCount: number }) {
+/**
+ * What the clip inspector draws, from the document and the selected clips (null when none is
+ * editable here). Plain data compared by substance, so an edit that changes none of it (a curve
+ * drag: ClipCurvePlot follows the curve by itself) does not re-render the inspector.
+ */
+function clipInspectorView(doc: SceneDoc, selectedClipIds: readonly string[]) {
+  const locations = selectedClipIds.length ? clipsOfActiveKind(doc, selectedClipIds) : [];
+  const active = locations[0];
+  if (!active) return null;
+  const { track } = active;
+  const { action, custom } = trackCluster(doc, track);
+  return {
+    locations,
+    cluster: { action, custom },
+    running: runningCluster(doc, track) !== null,
+    sharedBy: graphUsers(doc, track.graphId).length,
+    graphName: doc.graphs.find((g) => g.id === track.graphId)?.name ?? '',
+    inactive: clipInactiveReason(doc, track, active.clip),
+    label: trackLabel(doc, track),
+    targetName: targetName(doc, track.target),
+    owners: [...new Set(locations.map((l) => targetName(doc, l.track.target)))],
+    paths: doc.paths,
+    fps: doc.settings.fps,
+  };
+}
+type ClipInspectorView = NonNullable<ReturnType<typeof clipInspectorView>>;
+
+function ClipInspector({ view, selectedCount }: { view: ClipInspectorView; selectedCount: number }) {
+  const { locations, cluster, running, sharedBy, inactive, label, owners } = view;
   const { track, clip } = locations[0]!;
-  const cluster = trackCluster(doc, track);
-  const running = runningCluster(doc, track) !== null;
-  const sharedBy = graphUsers(doc, track.graphId).length;
-  const inactive = clipInactiveReason(doc, track, clip);
   const clips = locations.map((l) => l.clip);
   const ids = clips.map((c) => c.id);
-  const label = trackLabel(doc, track);
-  const owners = [...new Set(locations.map((l) => targetName(doc, l.track.target)))];
   const others = selectedCount - locations.length;
   return (
     <>
       <h2 className="inspector-heading">
-        {label} — {targetName(doc, track.target)}
+        {label} — {view.targetName}
       </h2>
       {inactive && <p className="inactive-note" role="note">Inactive: {inactive}</p>}
       {sharedBy > 1 && (
         <p className="hint" data-testid="shared-graph">
-          Its node graph “{doc.graphs.find((g) => g.id === track.graphId)?.name}” is shared by {sharedBy} tracks: editing the graph changes all of them.
+          Its node graph “{view.graphName}” is shared by {sharedBy} tracks: editing the graph changes all of them.
         </p>
       )}
       {locations.length > 1 && (
@@ -53,7 +74,7 @@ function ClipInspector({ doc, locations, selectedCount }: { doc: SceneDoc; locat
           {others} other selected clip{others === 1 ? ' is' : 's are'} of another kind and {others === 1 ? 'is' : 'are'} not edited here; click one to edit its kind.
         </p>
       )}
-      <CommonSection clips={clips} cluster={cluster} curve={clipCurve(doc, track, clip)} />
+      <CommonSection clips={clips} cluster={cluster} />
       <Section title="Timing">
         <NumberField label="Start" unit="s" value={clip.start} mixed={isMixed(clips.map((c) => c.start))} range={START_RANGE} onCommit={(start) => applyTiming(ids, { start })} />
         <NumberField
@@ -61,14 +82,14 @@ function ClipInspector({ doc, locations, selectedCount }: { doc: SceneDoc; locat
           unit="s"
           value={clip.duration}
           mixed={isMixed(clips.map((c) => c.duration))}
-          range={durationRange(doc.settings.fps)}
+          range={durationRange(view.fps)}
           onCommit={(duration) => applyTiming(ids, { duration })}
         />
       </Section>
       {running ? (
         <>
-          <StylizationSection track={track} cluster={cluster} clips={clips} paths={doc.paths} />
-          {cluster.action === 'motionPath' && <PathSection clip={clip} paths={doc.paths} />}
+          <StylizationSection track={track} cluster={cluster} clips={clips} paths={view.paths} />
+          {cluster.action === 'motionPath' && <PathSection clip={clip} paths={view.paths} />}
         </>
       ) : (
         <p className="hint">Connect an Action node and an Animation node to its Effect node in the node graph to edit its parameters.</p>
@@ -78,17 +99,16 @@ function ClipInspector({ doc, locations, selectedCount }: { doc: SceneDoc; locat
 }
 
 export function Inspector() {
-  const doc = useScene((state) => state.doc);
   const selectedClipIds = useUi((state) => state.selectedClipIds);
   const objectId = useUi((state) => state.selectedObjectIds[0] ?? null);
-  const locations = selectedClipIds.length ? clipsOfActiveKind(doc, selectedClipIds) : [];
-  const object = locations.length === 0 && objectId ? doc.objects.find((o) => o.id === objectId) : undefined;
+  const view = useSceneValue((doc) => clipInspectorView(doc, selectedClipIds));
+  const object = useScene((state) => (view || !objectId ? undefined : state.doc.objects.find((o) => o.id === objectId)));
 
   return (
     <aside className="inspector" aria-label="Inspector">
-      {locations.length ? (
+      {view ? (
         // Keyed by the clips edited, so typed drafts and errors never carry over to other clips.
-        <ClipInspector key={locations.map((l) => l.clip.id).join(' ')} doc={doc} locations={locations} selectedCount={selectedClipIds.length} />
+        <ClipInspector key={view.locations.map((l) => l.clip.id).join(' ')} view={view} selectedCount={selectedClipIds.length} />
       ) : object ? (
         <ObjectSection key={object.id} object={object} />
       ) : (

@@ -81,7 +81,7 @@ function ParamField({ field, clips, schema, paths }: FieldProps) {
 interface Props {
   /** The active clip's track (the Action switch applies to it). */
   track: Track;
-  cluster: ResolvedCluster;
+  cluster: Pick<ResolvedCluster, 'action'>;
   /** The clips being edited, the active one first. */
   clips: readonly Clip[];
   paths: readonly MotionPath[];

@@ -1,7 +1,7 @@
 // The preset library (paper §4.2): drag a preset onto an object's row, or onto a free time range
 // of one of its tracks, to add a clip there. Clicking a preset adds it to the selected object at
 // the playhead. Plain pointer events: the card follows the pointer and the row under it lights up.
-import { useMemo, useRef, type PointerEvent } from 'react';
+import { useRef, type PointerEvent } from 'react';
 import { PRESETS } from '../../engine/presets';
 import { myStylizations, type LibraryEntry } from './my-stylizations';
 import { addClip, type Target } from '../../store/edits';
@@ -9,6 +9,7 @@ import { usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
 import { snapCandidates, snapTime } from '../../store/snap';
 import { useUi } from '../../store/ui-store';
+import { useSceneValue } from '../hooks/useSceneValue';
 import { SNAP_PX, timeAtClientX } from '../timeline/geometry';
 import { addPresetAtPlayhead } from '../timeline/RowHeader';
 import { timelineRows } from '../timeline/rows';
@@ -129,9 +130,8 @@ function addToSelection(preset: LibraryEntry): void {
 }
 
 export function LibraryPanel() {
-  const graphs = useScene((state) => state.doc.graphs);
-  const tracks = useScene((state) => state.doc.tracks);
-  const mine = useMemo(() => myStylizations({ graphs, tracks }), [graphs, tracks]);
+  // Its entries, not the graphs: a curve drag changes a graph but no entry.
+  const mine = useSceneValue(myStylizations);
   return (
     <aside className="library" aria-label="Preset library">
       <h2>Library</h2>

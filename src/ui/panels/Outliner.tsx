@@ -1,5 +1,6 @@
 import { useRef, useState } from 'react';
 import { presetInfo } from '../../engine/presets';
+import type { SceneDoc } from '../../engine/schema';
 import { findClip } from '../../store/edits';
 import { addObject, ADDABLE_MODELS, setObjectsHidden } from '../../store/object-edits';
 import { useScene } from '../../store/scene-store';
@@ -56,12 +57,8 @@ function AddMenu() {
   );
 }
 
-/** What is selected, in words: objects, or the clips and whose they are. */
-function SelectionText() {
-  const doc = useScene((state) => state.doc);
-  const objectIds = useUi((state) => state.selectedObjectIds);
-  const clipIds = useUi((state) => state.selectedClipIds);
-  const groupId = useUi((state) => state.selectedGroupId);
+/** What is selected, in words: objects, a group, or the clips and whose they are. */
+function selectionText(doc: SceneDoc, objectIds: readonly string[], clipIds: readonly string[], groupId: string | null): string {
   let text = 'Nothing selected';
   const clips = clipIds.map((id) => findClip(doc, id)).filter((c) => c !== null);
   if (clips.length === 1) {
@@ -75,6 +72,14 @@ function SelectionText() {
   } else if (objectIds.length) {
     text = `Selected: ${objectIds.map((id) => doc.objects.find((o) => o.id === id)?.name ?? id).join(', ')}`;
   }
+  return text;
+}
+
+function SelectionText() {
+  const objectIds = useUi((state) => state.selectedObjectIds);
+  const clipIds = useUi((state) => state.selectedClipIds);
+  const groupId = useUi((state) => state.selectedGroupId);
+  const text = useScene((state) => selectionText(state.doc, objectIds, clipIds, groupId));
   return <p className="selection" data-testid="selection">{text}</p>;
 }
 

@@ -15,6 +15,7 @@ import { findClip } from '../../store/edits';
 import { deleteVertex, insertVertex, moveVertex, pathsOfObject, translatePath } from '../../store/path-edits';
 import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';
+import { useSceneValue } from '../hooks/useSceneValue';
 import { orbitControls } from './OrbitCamera';
 import { pointerOnPlane } from './path-picking';
 
@@ -201,24 +202,25 @@ function PlayheadMarker({ objectId }: { objectId: string }) {
   return <primitive object={marker} />;
 }
 
+/** The paths drawn highlighted (the selected object's, and a selected Motion Path clip's) and whose playhead dot shows. */
+function highlightedPaths(doc: SceneDoc, clipId: string | null, objectId: string | null): { pathIds: string[]; markerObject: string | null } {
+  const ids = new Set(objectId ? pathsOfObject(doc, objectId) : []);
+  const fromClip = clipPathId(doc, clipId);
+  if (fromClip) ids.add(fromClip);
+  // The dot is for the object whose path is shown: the selected object's, or a Motion Path clip's.
+  const clipTarget = fromClip ? findClip(doc, clipId!)?.track.target : undefined;
+  return { pathIds: [...ids], markerObject: objectId ?? (clipTarget?.kind === 'object' ? clipTarget.id : null) };
+}
+
 export function PathLayer() {
-  const doc = useScene((state) => state.doc);
+  const paths = useScene((state) => state.doc.paths);
   const clipId = useUi((state) => state.selectedClipIds[0] ?? null);
   const objectId = useUi((state) => state.selectedObjectIds[0] ?? null);
   const selectedVertex = useUi((state) => state.selectedVertex);
   const camera = useThree((state) => state.camera);
   const element = useThree((state) => state.gl.domElement);
   const context = useMemo(() => ({ camera, element }), [camera, element]);
-
-  const highlighted = useMemo(() => {
-    const ids = new Set(objectId ? pathsOfObject(doc, objectId) : []);
-    const fromClip = clipPathId(doc, clipId);
-    if (fromClip) ids.add(fromClip);
-    return ids;
-  }, [doc, clipId, objectId]);
-  // The dot is for the object whose path is shown: the selected object's, or a Motion Path clip's.
-  const clipTarget = clipPathId(doc, clipId) ? findClip(doc, clipId!)?.track.target : undefined;
-  const markerObject = objectId ?? (clipTarget?.kind === 'object' ? clipTarget.id : null);
+  const { pathIds, markerObject } = useSceneValue((doc) => highlightedPaths(doc, clipId, objectId));
 
   useEffect(() => {
     // Shift-click on the working plane adds a vertex; taken before the scene's own handlers (capture),
@@ -274,11 +276,11 @@ export function PathLayer() {
 
   return (
     <>
-      {doc.paths.map((path) => (
+      {paths.map((path) => (
         <PathView
           key={path.id}
           path={path}
-          highlighted={highlighted.has(path.id)}
+          highlighted={pathIds.includes(path.id)}
           selectedIndex={selectedVertex?.pathId === path.id ? selectedVertex.index : null}
           context={context}
         />
