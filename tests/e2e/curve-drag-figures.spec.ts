@@ -47,6 +47,9 @@ test('dragging a curve point in the node graph: time to the frame drawn and comp
     `React components rendered per step: median ${median(rendersPerStep)}, max ${Math.max(...rendersPerStep)}`;
   console.log(summary);
   test.info().annotations.push({ type: 'figures', description: summary });
+  // What draws the curve re-renders (the Animation node and its editor, the clips' curve lines, the
+  // inspector's plot), not the timeline, the library or the graph panel around the node.
+  expect(median(rendersPerStep)).toBeLessThan(20);
   await expect.poll(() => clip.getByTestId('clip-curve-line').getAttribute('d')).not.toBe(line);
   // One undo step for the whole drag, the added point included.
   await page.getByRole('button', { name: 'Undo' }).click();
