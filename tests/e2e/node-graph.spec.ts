@@ -1,5 +1,5 @@
 import { expect, test, type Locator, type Page } from '@playwright/test';
-import { findColour, openApp, openFile, setTime, waitForColour } from './canvas';
+import { captureFrame, changedRegion, findColour, openApp, openFile, setTime, waitForColour } from './canvas';
 
 // The node graph (paper §4.1 "Node graph", §5.1–5.3, Figures 6 and 8) as a person uses it: open
 // the panel beside the timeline, connect nodes by dragging between their handles, draw a curve,
@@ -40,6 +40,26 @@ async function dragBetween(page: Page, from: Locator, to: Locator): Promise<void
 }
 
 const handle = (n: Locator, side: 'source' | 'target') => n.locator(`.react-flow__handle.${side}`).first();
+
+/** The highlighted cluster's Animation curve editor, once the panel has framed the cluster and it stays put. */
+async function highlightedCurveEditor(page: Page): Promise<Locator> {
+  const editor = graph(page).locator('.react-flow__node').filter({ has: page.locator('[data-node-kind="animation"].highlighted') }).getByRole('img', { name: 'Animation curve editor' });
+  await settledBox(page, editor);
+  return editor;
+}
+
+/** Presses on a curve editor's plot at (time, value), which adds a point there (for a plot whose range is the curve's [0, 1] padded by 8%). */
+async function pressOnPlot(page: Page, editor: Locator, time: number, value: number): Promise<void> {
+  const b = (await editor.boundingBox())!;
+  const scale = b.width / 190;
+  await page.mouse.click(b.x + (10 + time * 170) * scale, b.y + (10 + ((1.08 - value) / 1.16) * 96) * scale);
+}
+
+/** The pixel columns of a colour's blob on the canvas, with a margin. */
+async function columnsOf(page: Page, colour: 'red' | 'blue'): Promise<[number, number]> {
+  const blob = await findColour(page, colour);
+  return [blob.minX - 15, blob.maxX + 15];
+}
 
 async function openDuckDash(page: Page): Promise<void> {
   await openApp(page);
@@ -253,4 +273,122 @@ test('selecting a group’s row shows the group’s clusters, as selecting an ob
   await rowName('Fish').click();
   await expect(graph(page).getByRole('heading')).toHaveText('Node graph — Fish');
   await expect(groupRow).not.toHaveClass(/selected/);
+});
+
+test('an edge selected and deleted with the keyboard leaves its cluster incomplete and its clips inactive, saying why; undo restores it', async ({ page }) => {
+  test.setTimeout(120_000);
+  await openApp(page);
+  await page.getByRole('button', { name: 'Node graph' }).click();
+  const clip = page.getByRole('button', { name: 'Bend »' });
+  await clip.click();
+  await setTime(page, 0.8); // inside the fish's first Bend clip
+  await waitForColour(page, 'blue');
+  await captureFrame(page, 'bent');
+  const fishColumns = await columnsOf(page, 'blue');
+
+  // The edge from the Bend node into the Effect node: clicked, then Delete.
+  const effect = node(page, 'fish-bend', 'effect');
+  const intoEffect = graph(page).locator(`.react-flow__edge[aria-label$=" to ${await effect.getAttribute('data-id')}"]`);
+  await expect(intoEffect).toHaveCount(1);
+  await expect(page.locator('.contact-marker.stale')).toHaveCount(0);
+  await settledBox(page, intoEffect);
+  await intoEffect.click();
+  await expect(intoEffect).toHaveClass(/selected/);
+  await page.keyboard.press('Delete');
+  await expect(intoEffect).toHaveCount(0);
+  await expect(effect).toContainText('Incomplete: no Action node is connected to the Effect node');
+  await expect(graph(page).getByText('· 1 incomplete')).toBeVisible();
+  // Both clips of the track stay (Delete removed the edge, not the selected clips), drawn inactive with the reason.
+  for (const name of ['Bend »', 'Bend «']) {
+    const c = page.getByRole('button', { name });
+    await expect(c).toHaveClass(/inactive/);
+    await expect(c).toHaveAttribute('title', /inactive: Its node graph's cluster is incomplete: no Action node is connected to the Effect node/);
+  }
+  await expect(page.getByRole('note')).toContainText("Its node graph's cluster is incomplete");
+  // On the canvas the fish no longer bends there.
+  await setTime(page, 0.8);
+  await captureFrame(page, 'cut');
+  expect((await changedRegion(page, 'bent', 'cut', ...fishColumns)).count).toBeGreaterThan(100);
+
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(intoEffect).toHaveCount(1);
+  await expect(effect).not.toContainText('Incomplete');
+  await expect(clip).not.toHaveClass(/inactive/);
+  await setTime(page, 0.8);
+  await captureFrame(page, 'restored');
+  expect((await changedRegion(page, 'bent', 'restored', ...fishColumns)).count).toBeLessThan(20);
+
+  // Backspace does it too: the edge from the Animation node into the Bend node.
+  const bendNode = node(page, 'fish-bend', 'action', 'bend');
+  const intoBend = graph(page).locator(`.react-flow__edge[aria-label$=" to ${await bendNode.getAttribute('data-id')}"]`);
+  await expect(page.locator('.contact-marker.stale')).toHaveCount(0);
+  await settledBox(page, intoBend);
+  await intoBend.click();
+  await expect(intoBend).toHaveClass(/selected/);
+  await page.keyboard.press('Backspace');
+  await expect(effect).toContainText('Incomplete: no Animation node is connected to the Action node');
+  await expect(clip).toHaveClass(/inactive/);
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(effect).not.toContainText('Incomplete');
+  await expect(clip).not.toHaveClass(/inactive/);
+});
+
+test('“Use graph…” runs one object’s graph on another: both say “Shared by 2 tracks” and one edit moves both; “Make unique” splits them', async ({ page }) => {
+  test.setTimeout(150_000);
+  await openApp(page);
+  await page.getByRole('button', { name: 'Node graph' }).click();
+  const fishClip = page.locator('.tl-group.object-group').filter({ has: page.locator('.row-name', { hasText: /^Fish$/ }) }).getByRole('button', { name: 'Bend »' });
+  const ballRow = page.locator('.tl-group.object-group').filter({ has: page.locator('.row-name', { hasText: /^Ball$/ }) });
+  const status = graph(page).locator('.cluster-header.highlighted').getByTestId('graph-status');
+
+  // The fish's Bend track gets a graph of its own: a point added on its curve, where the curve is.
+  await fishClip.click();
+  await expect(status).toHaveText('Preset cluster');
+  await pressOnPlot(page, await highlightedCurveEditor(page), 0.5, 0.5);
+  await expect(status).toHaveText('Own graph');
+
+  // The ball gets a Bend clip at 0 s, and its cluster runs the fish's graph.
+  await setTime(page, 0);
+  await page.getByRole('button', { name: 'Add clip to Ball' }).click();
+  await page.getByRole('menuitem', { name: 'Bend' }).click();
+  const ballClip = ballRow.getByRole('button', { name: 'Bend »' });
+  await expect(ballClip).toHaveAttribute('aria-pressed', 'true');
+  await expect(status).toHaveText('Preset cluster');
+  await graph(page).locator('.cluster-header.highlighted').getByLabel('Use the graph of').selectOption({ label: 'Bend (1 tracks)' });
+  await expect(status).toHaveText('Shared by 2 tracks');
+  await fishClip.click();
+  await expect(status).toHaveText('Shared by 2 tracks');
+  await expect(page.getByTestId('shared-graph')).toContainText('is shared by 2 tracks');
+
+  // One edit of the shared curve (a point high up early on) changes both clips' curve lines and both objects on the canvas.
+  await expect(page.locator('.contact-marker.stale')).toHaveCount(0);
+  await setTime(page, 0.8); // 30% into the fish's clip
+  await captureFrame(page, 'fish-before');
+  const fishColumns = await columnsOf(page, 'blue');
+  await setTime(page, 0.3); // 30% into the ball's
+  await captureFrame(page, 'ball-before');
+  const ballColumns = await columnsOf(page, 'red');
+  const fishLine = await fishClip.getByTestId('clip-curve-line').getAttribute('d');
+  const ballLine = await ballClip.getByTestId('clip-curve-line').getAttribute('d');
+  await pressOnPlot(page, await highlightedCurveEditor(page), 0.25, 0.95);
+  await expect.poll(() => fishClip.getByTestId('clip-curve-line').getAttribute('d')).not.toBe(fishLine);
+  await expect.poll(() => ballClip.getByTestId('clip-curve-line').getAttribute('d')).not.toBe(ballLine);
+  await setTime(page, 0.8);
+  await captureFrame(page, 'fish-after');
+  await setTime(page, 0.3);
+  await captureFrame(page, 'ball-after');
+  expect((await changedRegion(page, 'fish-before', 'fish-after', ...fishColumns)).count).toBeGreaterThan(250);
+  expect((await changedRegion(page, 'ball-before', 'ball-after', ...ballColumns)).count).toBeGreaterThan(500);
+
+  // Make unique: the ball gets a copy; an edit of it leaves the fish's curve as it was.
+  await ballClip.click();
+  await graph(page).locator('.cluster-header.highlighted').getByRole('button', { name: 'Make unique' }).click();
+  await expect(status).toHaveText('Own graph');
+  const fishShared = await fishClip.getByTestId('clip-curve-line').getAttribute('d');
+  const ballShared = await ballClip.getByTestId('clip-curve-line').getAttribute('d');
+  await pressOnPlot(page, await highlightedCurveEditor(page), 0.75, 0.1);
+  await expect.poll(() => ballClip.getByTestId('clip-curve-line').getAttribute('d')).not.toBe(ballShared);
+  await expect(fishClip.getByTestId('clip-curve-line')).toHaveAttribute('d', fishShared!);
+  await fishClip.click();
+  await expect(status).toHaveText('Own graph');
 });
