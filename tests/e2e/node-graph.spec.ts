@@ -392,3 +392,48 @@ test('“Use graph…” runs one object’s graph on another: both say “Share
   await fishClip.click();
   await expect(status).toHaveText('Own graph');
 });
+
+test('the staging cluster shows its Motion Trail node; with the Effect set to Custom the trail still runs, drawn by the curve', async ({ page }) => {
+  test.setTimeout(120_000);
+  await openDuckDash(page);
+  await page.getByRole('button', { name: 'Mute Staging track of Duck' }).click();
+  await setTime(page, 2.2);
+  await waitForColour(page, 'yellow');
+  await captureFrame(page, 'plain');
+  await page.getByRole('button', { name: 'Mute Staging track of Duck' }).click();
+  const duck = await findColour(page, 'yellow');
+  const behind = async () => {
+    await setTime(page, 2.2);
+    await captureFrame(page, 'trailed');
+    return (await changedRegion(page, 'plain', 'trailed', duck.minX - 2 * (duck.maxX - duck.minX), duck.minX)).count;
+  };
+
+  await page.getByRole('button', { name: 'Node graph' }).click();
+  const clip = page.getByRole('button', { name: 'Staging »' });
+  await clip.click();
+  const trail = node(page, 'duck-staging', 'action', 'trail');
+  await expect(trail).toContainText('Motion Trail');
+  for (const input of ['progress', 'Staging Factor', 'Trail Color', 'Trail Transparency', 'Trail Texture']) await expect(trail.getByRole('listitem').filter({ hasText: input })).toHaveCount(1);
+  await expect(trail).not.toContainText('Not running');
+  // Its time comes from the motion path's Animation node (Figure 6).
+  await expect(graph(page).locator('.react-flow__edge.time-input[data-id="time|duck-staging"]')).toHaveCount(1);
+
+  await node(page, 'duck-staging', 'effect').getByLabel('Stylization Type').selectOption({ label: 'Custom' });
+  const header = graph(page).locator('.cluster-header[data-track-id="duck-staging"]');
+  await expect(header.getByTestId('graph-status')).toHaveText('Custom stylization');
+  await expect(node(page, 'duck-staging', 'effect')).not.toContainText('Incomplete');
+  await expect(clip).not.toHaveClass(/inactive/);
+  await expect(page.getByRole('complementary', { name: 'Inspector' }).getByText('Custom (Motion Trail) parameters')).toBeVisible();
+  expect(await behind()).toBeGreaterThan(500);
+
+  // The curve draws the trail: its end brought down to 0, the curve is flat at 0 and the trail is gone.
+  await expect(page.locator('.contact-marker.stale')).toHaveCount(0);
+  const editor = await highlightedCurveEditor(page);
+  const end = (await editor.locator('[data-point="1"]').boundingBox())!;
+  const plot = (await editor.boundingBox())!;
+  await page.mouse.move(end.x + end.width / 2, end.y + end.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(end.x + end.width / 2, plot.y + (10 + (1.08 / 1.16) * 96) * (plot.width / 190), { steps: 8 });
+  await page.mouse.up();
+  await expect.poll(behind).toBeLessThan(50);
+});
