@@ -5,11 +5,6 @@ import { captureFrame, changedRegion, findColour, openApp, openFile, setTime, wa
 // the panel beside the timeline, connect nodes by dragging between their handles, draw a curve,
 // and check what the canvas and the timeline show.
 
-// Known flake, to be fixed: now and then (about 1 run in 4 since collisions merged) a connection
-// dragged between two handles does not land, as if the drag were lost while the page re-renders.
-// Retried so that CI stays meaningful; a second failure in a row still fails.
-test.describe.configure({ retries: 2 });
-
 const graph = (page: Page) => page.getByRole('region', { name: 'Node graph' });
 /** A React Flow node of the panel, by the track it belongs to and its kind (and Action). */
 const node = (page: Page, trackId: string, kind: string, action?: string) =>
