@@ -1,5 +1,6 @@
 import { useRef, useState } from 'react';
 import { presetInfo } from '../../engine/presets';
+import type { SceneDoc } from '../../engine/schema';
 import { findClip } from '../../store/edits';
 import { addObject, ADDABLE_MODELS, setObjectsHidden } from '../../store/object-edits';
 import { useScene } from '../../store/scene-store';
@@ -56,11 +57,8 @@ function AddMenu() {
   );
 }
 
-/** What is selected, in words: objects, or the clips and whose they are. */
-function SelectionText() {
-  const doc = useScene((state) => state.doc);
-  const objectIds = useUi((state) => state.selectedObjectIds);
-  const clipIds = useUi((state) => state.selectedClipIds);
+/** What is selected, in words: objects, a group, or the clips and whose they are. */
+function selectionText(doc: SceneDoc, objectIds: readonly string[], clipIds: readonly string[], groupId: string | null): string {
   let text = 'Nothing selected';
   const clips = clipIds.map((id) => findClip(doc, id)).filter((c) => c !== null);
   if (clips.length === 1) {
@@ -69,9 +67,19 @@ function SelectionText() {
   } else if (clips.length > 1) {
     const owners = [...new Set(clips.map(({ track }) => targetName(doc, track.target)))];
     text = `Selected: ${clips.length} clips of ${owners.join(', ')}`;
+  } else if (groupId && doc.groups.some((g) => g.id === groupId)) {
+    text = `Selected: group ${targetName(doc, { kind: 'group', id: groupId })}`;
   } else if (objectIds.length) {
     text = `Selected: ${objectIds.map((id) => doc.objects.find((o) => o.id === id)?.name ?? id).join(', ')}`;
   }
+  return text;
+}
+
+function SelectionText() {
+  const objectIds = useUi((state) => state.selectedObjectIds);
+  const clipIds = useUi((state) => state.selectedClipIds);
+  const groupId = useUi((state) => state.selectedGroupId);
+  const text = useScene((state) => selectionText(state.doc, objectIds, clipIds, groupId));
   return <p className="selection" data-testid="selection">{text}</p>;
 }
 
