@@ -1,5 +1,6 @@
 import { expect, test } from '@playwright/test';
 import { openApp } from './canvas';
+import { settledBox } from './settle';
 import { commitCount, frameAfterPointer, installFigureProbes, rendersSince } from './figure-probes';
 
 // The figures of the node graph issue: over 30 steps of dragging a point of an Animation node's
@@ -14,14 +15,10 @@ test('dragging a curve point in the node graph: time to the frame drawn and comp
   const clip = page.getByRole('button', { name: 'Bend »' });
   await clip.click();
   const editor = page.getByRole('region', { name: 'Node graph' }).locator('.react-flow__node').filter({ has: page.locator('[data-node-kind="animation"]') }).filter({ has: page.locator('.highlighted') }).getByRole('img', { name: 'Animation curve editor' });
-  // The panel frames the selected clip's cluster once it is laid out: wait until the node stays put.
-  let box = (await editor.boundingBox())!;
-  await expect.poll(async () => {
-    const now = (await editor.boundingBox())!;
-    const still = Math.abs(now.x - box.x) < 0.5 && Math.abs(now.y - box.y) < 0.5;
-    box = now;
-    return still;
-  }).toBe(true);
+  // The panel frames the selected clip's cluster once it has measured it: wait until it stays put,
+  // and until the contact sweep has landed, so the page is quiet for the drag.
+  await expect(page.locator('.contact-marker.stale')).toHaveCount(0);
+  const box = await settledBox(page, editor);
   const line = await clip.getByTestId('clip-curve-line').getAttribute('d');
 
   // A press on the plot adds a point at its middle and drags it.

@@ -1,5 +1,6 @@
 import { expect, test, type Locator, type Page } from '@playwright/test';
 import { captureFrame, changedRegion, findColour, openApp, openFile, setTime, waitForColour } from './canvas';
+import { settledBox } from './settle';
 
 // The node graph (paper §4.1 "Node graph", §5.1–5.3, Figures 6 and 8) as a person uses it: open
 // the panel beside the timeline, connect nodes by dragging between their handles, draw a curve,
@@ -9,18 +10,6 @@ const graph = (page: Page) => page.getByRole('region', { name: 'Node graph' });
 /** A React Flow node of the panel, by the track it belongs to and its kind (and Action). */
 const node = (page: Page, trackId: string, kind: string, action?: string) =>
   graph(page).locator(`.react-flow__node[data-id^="${trackId}|"]`).filter({ has: page.locator(`[data-node-kind="${kind}"]${action ? `[data-action="${action}"]` : ''}`) });
-
-/** Where `locator` is once it has stopped moving (React Flow animates the view to a new node). */
-async function settledBox(page: Page, locator: Locator): Promise<{ x: number; y: number; width: number; height: number }> {
-  let last = await locator.boundingBox();
-  for (let tries = 0; tries < 50; tries++) {
-    await page.waitForTimeout(100);
-    const box = await locator.boundingBox();
-    if (box && last && box.x === last.x && box.y === last.y) return box;
-    last = box;
-  }
-  throw new Error('the handle kept moving');
-}
 
 async function dragBetween(page: Page, from: Locator, to: Locator): Promise<void> {
   // After an edit the contact sweep runs again; let it land first, so the page is quiet for the drag.
