@@ -1,6 +1,7 @@
 import { expect, test, type Locator, type Page } from '@playwright/test';
 import { captureFrame, changedRegion, findColour, openApp, openFile, setTime, waitForColour } from './canvas';
 import { settledBox } from './settle';
+import { trailBehindDuck } from './trail-probe';
 
 // The node graph (paper §4.1 "Node graph", §5.1–5.3, Figures 6 and 8) as a person uses it: open
 // the panel beside the timeline, connect nodes by dragging between their handles, draw a curve,
@@ -380,17 +381,8 @@ test('“Use graph…” runs one object’s graph on another: both say “Share
 test('the staging cluster shows its Motion Trail node; with the Effect set to Custom the trail still runs, drawn by the curve', async ({ page }) => {
   test.setTimeout(120_000);
   await openDuckDash(page);
-  await page.getByRole('button', { name: 'Mute Staging track of Duck' }).click();
-  await setTime(page, 2.2);
-  await waitForColour(page, 'yellow');
-  await captureFrame(page, 'plain');
-  await page.getByRole('button', { name: 'Mute Staging track of Duck' }).click();
-  const duck = await findColour(page, 'yellow');
-  const behind = async () => {
-    await setTime(page, 2.2);
-    await captureFrame(page, 'trailed');
-    return (await changedRegion(page, 'plain', 'trailed', duck.minX - 2 * (duck.maxX - duck.minX), duck.minX)).count;
-  };
+  const trailed = await trailBehindDuck(page, 2.2);
+  const behind = async () => (await trailed()).count;
 
   await page.getByRole('button', { name: 'Node graph' }).click();
   const clip = page.getByRole('button', { name: 'Staging »' });

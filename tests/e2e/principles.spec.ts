@@ -1,6 +1,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { captureFrame, changedRegion, findColour, midlineSag, openApp, openFile, setTime, topCentreX, waitForColour } from './canvas';
+import { trailBehindDuck } from './trail-probe';
 
 // The principle presets as a person meets them: in the library, on the bundled demos, and in the
 // inspector; each checked on the canvas.
@@ -127,16 +128,7 @@ test('staging: the duck’s trail adds pixels behind it as it dashes, none ahead
 
 test('staging: Trail Color and Trail Transparency set in the inspector change the trail on the canvas', async ({ page }) => {
   await openDuckDemo(page);
-  await page.getByRole('button', { name: 'Mute Staging track of Duck' }).click();
-  await setTime(page, 1.8);
-  await captureFrame(page, 'plain');
-  await page.getByRole('button', { name: 'Mute Staging track of Duck' }).click();
-  const duck = await findColour(page, 'yellow');
-  const behind = async () => {
-    await setTime(page, 1.8);
-    await captureFrame(page, 'trailed');
-    return changedRegion(page, 'plain', 'trailed', duck.minX - 2 * (duck.maxX - duck.minX), duck.minX);
-  };
+  const behind = await trailBehindDuck(page, 1.8);
   await page.getByRole('button', { name: 'Staging »' }).click();
   const inspector = page.getByRole('complementary', { name: 'Inspector' });
   const orange = await behind();

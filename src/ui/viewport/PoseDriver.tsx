@@ -8,7 +8,7 @@ import { advancePlayhead, usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
 import { useStoreSubscription } from '../hooks/useStoreSubscription';
 import { recordFrameDrawn, recordFrameStart } from './frame-probe';
-import { checkLiveContacts } from './live-contacts';
+import { liveContacts } from './live-contacts';
 import type { MeshRegistry } from './mesh-registry';
 import { setTrailTextureListener } from './trail-material';
 
@@ -31,7 +31,7 @@ export function PoseDriver({ registry }: { registry: MeshRegistry }) {
     const time = usePlayback.getState().time;
     const poses = evaluate(doc, time);
     registry.applyPoses(poses, time);
-    checkLiveContacts(doc, poses);
+    liveContacts.step(doc, poses);
     if (playing) invalidate();
   }, -1);
   // After r3f's own render (priority 1 takes over rendering, so render here explicitly).

@@ -2,11 +2,6 @@
 // of the frame on screen, checked on the main thread from the poses the viewport just drew (the
 // sweep worker finds the same at every frame; tests/unit/collisions.test.ts checks they agree).
 import { CollisionWorld } from '../../engine/collision/world';
-import type { Pose } from '../../engine/pose';
-import type { SceneDoc } from '../../engine/schema';
 
+/** Stepped by the pose driver each frame drawn; read by the contact arrows. */
 export const liveContacts = new CollisionWorld();
-
-export function checkLiveContacts(doc: SceneDoc, poses: readonly Pose[]): void {
-  liveContacts.step(doc, poses);
-}

@@ -35,7 +35,6 @@ interface PreparedTrail {
 const smoothed: CurveSample = { local: 0.5, progress: 0.5, progressRate: 0.5 };
 const MIN_SPEED = 1e-9;
 
-
 export const trailAction = defineAction({
   type: 'trail',
   label: 'Motion Trail',
