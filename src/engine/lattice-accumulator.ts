@@ -67,9 +67,12 @@ export class LatticeAccumulator {
     this.deformed = true;
     const c = coefficients;
     const { scale, shift, rest } = this;
-    for (let a = 0; a < 3; a++) {
+    for (let a = 0, r = 0; a < 3; a++, r += 4) {
       const s = scale[a]! - 1, b = shift[a]!;
-      for (let q = 0; q < 4; q++) c[4 * a + q] = s * rest[4 * a + q]! + b;
+      c[r] = s * rest[r]! + b;
+      c[r + 1] = s * rest[r + 1]! + b;
+      c[r + 2] = s * rest[r + 2]! + b;
+      c[r + 3] = s * rest[r + 3]! + b;
       // Reset by hand: TypedArray.fill is a runtime call, dear at this rate.
       scale[a] = 1;
       shift[a] = 0;
@@ -86,16 +89,17 @@ export class LatticeAccumulator {
 
 /** Writes the separable offsets, [4 · axis + index], to all 64 control points. */
 function expand(c: Float64Array, lattice: Float64Array): void {
+  // The x offsets in locals, the i loop written out (as in axis-bend.ts's emit).
+  const x0 = c[0]!, x1 = c[1]!, x2 = c[2]!, x3 = c[3]!;
   let w = 0;
   for (let k = 0; k < 4; k++) {
     const z = c[8 + k]!;
-    for (let j = 0; j < 4; j++) {
+    for (let j = 0; j < 4; j++, w += 12) {
       const y = c[4 + j]!;
-      for (let i = 0; i < 4; i++) {
-        lattice[w++] = c[i]!;
-        lattice[w++] = y;
-        lattice[w++] = z;
-      }
+      lattice[w] = x0; lattice[w + 1] = y; lattice[w + 2] = z;
+      lattice[w + 3] = x1; lattice[w + 4] = y; lattice[w + 5] = z;
+      lattice[w + 6] = x2; lattice[w + 7] = y; lattice[w + 8] = z;
+      lattice[w + 9] = x3; lattice[w + 10] = y; lattice[w + 11] = z;
     }
   }
 }
