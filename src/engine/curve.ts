@@ -34,17 +34,16 @@ export interface CurveSample {
  */
 export function sampleCurve(curve: PackedCurve, out: CurveSample, withSlope: boolean): void {
   const t = out.local;
-  const count = curve.length / STRIDE;
-  const lastIndex = (count - 1) * STRIDE;
+  const lastIndex = curve.length - STRIDE;
   if (t <= curve[0]! || t >= curve[lastIndex]!) {
     out.progress = t <= curve[0]! ? curve[1]! : curve[lastIndex + 1]!;
     // At an end point itself the curve is still defined one-sidedly: its slope is the end tangent.
     out.progressRate = !withSlope ? 0 : t === curve[0]! ? curve[3]! : t === curve[lastIndex]! ? curve[lastIndex + 2]! : 0;
     return;
   }
-  let k = 0;
-  while (k < count - 2 && t >= curve[(k + 1) * STRIDE]!) k++;
-  const a = k * STRIDE;
+  // The segment [a, b] holding t, indices stepped by the stride (no division on the way).
+  let a = 0;
+  while (a < lastIndex - STRIDE && t >= curve[a + STRIDE]!) a += STRIDE;
   const b = a + STRIDE;
   const t0 = curve[a]!;
   const dt = curve[b]! - t0;

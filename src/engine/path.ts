@@ -5,9 +5,10 @@
 //
 // A path is baked once per path object into samples: every segment sampled on its own (so every
 // vertex is a sample, reached exactly), as densely as its length asks within a memory bound, with
-// the distance along the path at each sample. Progress maps to distance (arc length), and a binary
-// search finds the sample: allocation-free. Each sample carries a rotation-minimising frame
-// (double reflection, Wang et al. 2008), so an object turned to the path never flips or rolls.
+// the distance along the path at each sample. Progress maps to distance (arc length), and a table
+// of equal distance steps finds the sample in a step or two: allocation-free. Each sample carries
+// a rotation-minimising frame (double reflection, Wang et al. 2008), so an object turned to the
+// path never flips or rolls; between samples the frame is their quaternions' normalised lerp.
 import { CatmullRomCurve3, Matrix4, Quaternion, Vector3 } from 'three';
 import type { MotionPath } from './schema';
 import { normalizeInPlace } from './unboxed';
@@ -17,7 +18,7 @@ export const SAMPLE_SPACING = 0.02;
 /** Samples per smooth segment: at least, and at most. */
 const MIN_SEGMENT_SAMPLES = 4;
 const MAX_SEGMENT_SAMPLES = 256;
-/** Memory bound of one baked path: 40 bytes a sample, so 1.3 MB at most. */
+/** Memory bound of one baked path: 48 bytes a sample, so 1.6 MB at most. */
 export const MAX_PATH_SAMPLES = 32_768;
 
 export interface BakedPath {
@@ -27,10 +28,19 @@ export interface BakedPath {
   points: Float32Array;
   /** Unit tangent per sample (each segment's own at its ends: corners stay sharp). */
   tangents: Float32Array;
-  /** Unit normal per sample: the rotation-minimising frame's, perpendicular to the tangent. */
-  normals: Float32Array;
+  /**
+   * The rotation-minimising frame per sample, as a quaternion (xyzw) taking +X to the tangent and
+   * +Y to the frame's normal; neighbours in one hemisphere, so that a lerp between them is short.
+   */
+  frames: Float32Array;
   /** Distance along the path at each sample, non-decreasing, from 0 to `length`. */
   distances: Float64Array;
+  /**
+   * The lookup of a distance: `count` equal steps of the length, each with the last sample at or
+   * before the step's start. Samples are nearly evenly spaced, so from there the sample holding a
+   * distance is a step or two on, where a binary search would take log₂ count.
+   */
+  steps: Int32Array;
   /** Sample index of each vertex (its first, for a vertex between two segments). */
   vertexSamples: Int32Array;
   length: number;
@@ -134,7 +144,36 @@ export function bakePath(path: MotionPath): BakedPath {
   if (!path.closed) vertexSamples[path.points.length - 1] = count - 1;
   fillZeroTangents(tangents, count);
   transportFrames(points, tangents, normals, distances, count, path.closed);
-  return { count, points, tangents, normals, distances, vertexSamples, length: distance, closed: path.closed };
+  return { count, points, tangents, frames: frameQuaternions(tangents, normals, count), distances, steps: distanceSteps(distances, distance), vertexSamples, length: distance, closed: path.closed };
+}
+
+/** BakedPath.steps: for each of `distances.length` equal steps of `length`, the last sample at or before its start. */
+function distanceSteps(distances: Float64Array, length: number): Int32Array {
+  const count = distances.length;
+  const steps = new Int32Array(count);
+  for (let b = 0, j = 0; b < count; b++) {
+    const start = (b / count) * length;
+    while (j < count - 1 && distances[j + 1]! <= start) j++;
+    steps[b] = j;
+  }
+  return steps;
+}
+
+/** BakedPath.frames: each sample's tangent and normal as one rotation, in the hemisphere of the one before. */
+function frameQuaternions(tangents: Float32Array, normals: Float32Array, count: number): Float32Array {
+  const frames = new Float32Array(count * 4);
+  const t = new Vector3(), n = new Vector3(), b = new Vector3(), basis = new Matrix4(), q = new Quaternion(), previous = new Quaternion();
+  for (let j = 0; j < count; j++) {
+    t.fromArray(tangents, 3 * j);
+    n.fromArray(normals, 3 * j).addScaledVector(t, -n.dot(t));
+    if (n.lengthSq() < 1e-12) referenceNormal(t, n);
+    else n.normalize();
+    q.setFromRotationMatrix(basis.makeBasis(t, n, b.crossVectors(t, n)));
+    if (j > 0 && q.dot(previous) < 0) q.set(-q.x, -q.y, -q.z, -q.w);
+    q.toArray(frames, 4 * j);
+    previous.copy(q);
+  }
+  return frames;
 }
 
 /** Samples of zero-length segments borrow a neighbour's tangent (+X on a path of one point). */
@@ -218,13 +257,12 @@ const scratchProgress: PathProgress = { progress: 0.5 };
 function locate(path: BakedPath, at: Readonly<PathProgress>): number {
   const u = at.progress;
   const d = (u < 0 ? 0 : u > 1 ? 1 : u) * path.length;
-  const distances = path.distances;
-  let lo = 0, hi = path.count - 1;
-  while (lo < hi) {
-    const mid = (lo + hi + 1) >> 1;
-    if (distances[mid]! <= d) lo = mid;
-    else hi = mid - 1;
-  }
+  const { distances, count } = path;
+  // The step holding d starts at or before it, so its sample does too; walk on to the last one
+  // (and back, should rounding have put the step's start an ulp past d).
+  let lo = path.length > 0 ? path.steps[Math.min(count - 1, Math.floor((d / path.length) * count))]! : 0;
+  while (lo < count - 1 && distances[lo + 1]! <= d) lo++;
+  while (lo > 0 && distances[lo]! > d) lo--;
   const j = Math.min(lo, path.count - 2);
   const span = distances[j + 1]! - distances[j]!;
   located[0] = span > 0 ? Math.min(1, Math.max(0, (d - distances[j]!) / span)) : 1;
@@ -265,10 +303,6 @@ export function samplePathAt(path: BakedPath, at: Readonly<PathProgress>, positi
   if (tangent) normalizeInPlace(lerpAt(path.tangents, j, tangent));
 }
 
-const frameTangent = new Vector3();
-const frameNormal = new Vector3();
-const frameBinormal = new Vector3();
-const frameMatrix = new Matrix4();
 
 /** The path's rotation-minimising frame at progress u as a rotation taking +X to the tangent and +Y to the frame's normal. */
 export function pathFrame(path: BakedPath, u: number, out: Quaternion): Quaternion {
@@ -279,10 +313,7 @@ export function pathFrame(path: BakedPath, u: number, out: Quaternion): Quaterni
 /** pathFrame with the progress in an object: allocation-free, for per-frame callers. */
 export function pathFrameAt(path: BakedPath, at: Readonly<PathProgress>, out: Quaternion): Quaternion {
   if (path.count < 2) return out.identity();
-  const j = locate(path, at);
-  const t = lerpAt(path.tangents, j, frameTangent);
-  normalizeInPlace(t);
-  return frameAlong(path, j, t, out);
+  return frameAlong(path, locate(path, at), out);
 }
 
 /**
@@ -298,32 +329,29 @@ export function samplePathAndFrameAt(path: BakedPath, at: Readonly<PathProgress>
   const j = locate(path, at);
   lerpAt(path.points, j, position);
   normalizeInPlace(lerpAt(path.tangents, j, tangent));
-  frameAlong(path, j, tangent, frame);
+  frameAlong(path, j, frame);
 }
 
-/** The frame at the place `locate` found (interval j), given the unit tangent `t` there. */
-function frameAlong(path: BakedPath, j: number, t: Vector3, out: Quaternion): Quaternion {
-  const n = lerpAt(path.normals, j, frameNormal);
-  // Gram-Schmidt, written out: three's helpers take doubles as arguments, which may box.
-  const dot = n.x * t.x + n.y * t.y + n.z * t.z;
-  n.x -= t.x * dot;
-  n.y -= t.y * dot;
-  n.z -= t.z * dot;
-  const nl = Math.sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
-  if (nl < 1e-6) referenceNormal(t, n);
-  else {
-    n.x /= nl;
-    n.y /= nl;
-    n.z /= nl;
-  }
-  const b = frameBinormal.crossVectors(t, n);
-  // The basis' columns (what makeBasis writes, without its 16-argument set).
-  const e = frameMatrix.elements;
-  e[0] = t.x; e[1] = t.y; e[2] = t.z;
-  e[4] = n.x; e[5] = n.y; e[6] = n.z;
-  e[8] = b.x; e[9] = b.y; e[10] = b.z;
-  return out.setFromRotationMatrix(frameMatrix);
+/**
+ * The frame at the place `locate` found: its two samples' frames lerped and normalised (the
+ * samples are close, so this is the rotation between them within a hair of the slerp).
+ */
+function frameAlong(path: BakedPath, j: number, out: Quaternion): Quaternion {
+  const f = located[0]!, q = path.frames;
+  const a = 4 * j, b = a + 4;
+  const x = q[a]! + (q[b]! - q[a]!) * f;
+  const y = q[a + 1]! + (q[b + 1]! - q[a + 1]!) * f;
+  const z = q[a + 2]! + (q[b + 2]! - q[a + 2]!) * f;
+  const w = q[a + 3]! + (q[b + 3]! - q[a + 3]!) * f;
+  const length = Math.sqrt(x * x + y * y + z * z + w * w);
+  frameComponents[0] = x / length;
+  frameComponents[1] = y / length;
+  frameComponents[2] = z / length;
+  frameComponents[3] = w / length;
+  // Through an array: three's `set` takes doubles as arguments, boxed when V8 does not inline it.
+  return out.fromArray(frameComponents);
 }
+const frameComponents = new Float64Array(4);
 
 /** Distance along the path of each vertex. */
 export function vertexDistance(path: BakedPath, vertex: number): number {

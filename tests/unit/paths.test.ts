@@ -173,6 +173,32 @@ describe('baking a path', () => {
     }
   });
 
+  it('the distance lookup finds the sample a linear scan finds, on uneven, cornered and repeated vertices (seed 5)', () => {
+    const random = mulberry32(5);
+    for (let trial = 0; trial < 30; trial++) {
+      // Vertex spacing from 0 (repeated vertices, zero-length segments) to far apart, some corners.
+      const points = Array.from({ length: 2 + Math.floor(random() * 10) }, (): Vec3 =>
+        random() < 0.15 ? [0, 0, 0] : [uniform(random, -3, 3), uniform(random, -3, 3), uniform(random, -3, 3)],
+      );
+      const baked = bakePath(path(points, [0, 0.5, 1][trial % 3]!));
+      if (baked.count < 2) continue;
+      const position = new Vector3();
+      for (let k = 0; k <= 400; k++) {
+        // Every 20th progress lands exactly on a sample's distance.
+        const u = k % 20 === 0 ? baked.distances[Math.floor(random() * baked.count)]! / (baked.length || 1) : random();
+        const d = Math.min(1, Math.max(0, u)) * baked.length;
+        let j = 0;
+        while (j < baked.count - 1 && baked.distances[j + 1]! <= d) j++;
+        j = Math.min(j, baked.count - 2);
+        const span = baked.distances[j + 1]! - baked.distances[j]!;
+        const f = span > 0 ? Math.min(1, Math.max(0, (d - baked.distances[j]!) / span)) : 1;
+        const expected = new Vector3().fromArray(baked.points, 3 * j).lerp(new Vector3().fromArray(baked.points, 3 * j + 3), f);
+        samplePath(baked, u, position);
+        expect(position.distanceTo(expected)).toBeLessThan(1e-6);
+      }
+    }
+  });
+
   it('reproduction: every corner of a 400-vertex zigzag at Smoothness 0 is reached within 2 cm', () => {
     const points = Array.from({ length: 400 }, (_, i): Vec3 => [i * 0.05, i % 2 ? 0.3 : 0, 0]);
     const baked = bakePath(path(points, 0));
