@@ -5,6 +5,9 @@
 //   (x ↦ a·x + b), so the x offset of a point depends only on its x index: 3 × 4 numbers, however
 //   many Scale clips there are, and Scale clips multiply rather than add;
 // - general writers (Bend, and the principle deformers), each adding its own 64 displacements.
+// Each axis of the lattice is written only when it changed: an axis that holds the separable
+// offsets alone (no writer moved it), the same as the last frame's, is left as it is. A scale
+// along Y alone writes a third of the lattice; an object at rest, nothing.
 import { restCoordinate, type LatticeBox } from './ffd';
 
 /**
@@ -17,8 +20,12 @@ export interface LatticeWriter {
    * Optionally, the fused pass: writes the separable offsets given as 12 coefficients
    * ([4 · axis + index]) with its own displacement added, each point once. Returns false when it
    * cannot, and the accumulator expands and adds instead.
+   * With `untouchedAxis`, the writer leaves that axis as the separable map's; `keepUntouched` then
+   * says the lattice already holds those offsets, so it need not write them.
    */
-  writeOver?(lattice: Float64Array, separable: Float64Array): boolean;
+  writeOver?(lattice: Float64Array, separable: Float64Array, keepUntouched: boolean): boolean;
+  /** The axis (0–2) whose offsets writeOver takes from the separable map alone, or -1. */
+  readonly untouchedAxis?: number;
 }
 
 const coefficients = new Float64Array(12);
@@ -32,8 +39,12 @@ export class LatticeAccumulator {
   private scaled = false;
   private readonly writers: (LatticeWriter | null)[];
   private writerCount = 0;
-  /** Whether the lattice written last time was non-zero, so a rest lattice is cleared only once. */
-  private deformed = true;
+  /**
+   * What the lattice holds, per axis: bit a set when axis a holds the separable offsets alone,
+   * `written[4a …]` (the last ones written), so the same offsets need not be written again.
+   */
+  private separableAxes = 0;
+  private readonly written = new Float64Array(12);
 
   constructor(box: LatticeBox, writerCapacity: number) {
     for (let a = 0; a < 3; a++) for (let q = 0; q < 4; q++) this.rest[4 * a + q] = restCoordinate(box, q * (a === 0 ? 1 : a === 1 ? 4 : 16), a);
@@ -57,14 +68,14 @@ export class LatticeAccumulator {
     this.writers[this.writerCount++] = writer;
   }
 
-  /** Writes the offsets of the 64 control points (xyz each) into `lattice`, and starts over. */
+  /**
+   * Writes the offsets of the 64 control points (xyz each) into `lattice`, and starts over. The
+   * lattice must be the same one each time, left as this wrote it: what did not change is not
+   * written again.
+   */
   write(lattice: Float64Array): void {
-    if (!this.scaled && this.writerCount === 0) {
-      if (this.deformed) lattice.fill(0);
-      this.deformed = false;
-      return;
-    }
-    this.deformed = true;
+    // At rest (no clip deforming) and already written as such: nothing to do.
+    if (!this.scaled && this.writerCount === 0 && this.separableAxes === ALL_AXES && this.atRest()) return;
     const c = coefficients;
     const { scale, shift, rest } = this;
     for (let a = 0, r = 0; a < 3; a++, r += 4) {
@@ -80,26 +91,69 @@ export class LatticeAccumulator {
     this.scaled = false;
     let first = 0;
     // The commonest case, one bend (with or without scaling), writes each control point once.
-    if (this.writerCount > 0 && this.writers[0]!.writeOver?.(lattice, c)) first = 1;
-    else expand(c, lattice);
+    const lead = this.writerCount > 0 ? this.writers[0]! : null;
+    if (lead?.writeOver) {
+      const untouched = lead.untouchedAxis ?? -1;
+      if (lead.writeOver(lattice, c, untouched >= 0 && this.holds(untouched, c))) {
+        first = 1;
+        this.separableAxes = untouched >= 0 ? this.remember(untouched, c) : 0;
+      }
+    }
+    if (first === 0) {
+      let axes = 0;
+      for (let a = 0; a < 3; a++) {
+        if (!this.holds(a, c)) expandAxis(c, lattice, a);
+        axes |= this.remember(a, c);
+      }
+      this.separableAxes = axes;
+    }
+    if (first < this.writerCount) this.separableAxes = 0;
     for (let n = first; n < this.writerCount; n++) this.writers[n]!.addTo(lattice);
     this.writerCount = 0;
   }
+
+  /** Whether axis a of the lattice already holds the separable offsets c[4a …]. */
+  private holds(a: number, c: Float64Array): boolean {
+    const w = this.written, r = 4 * a;
+    return (this.separableAxes & (1 << a)) !== 0 && w[r] === c[r] && w[r + 1] === c[r + 1] && w[r + 2] === c[r + 2] && w[r + 3] === c[r + 3];
+  }
+
+  /** Notes that axis a now holds c[4a …]; returns its bit. */
+  private remember(a: number, c: Float64Array): number {
+    const w = this.written, r = 4 * a;
+    w[r] = c[r]!;
+    w[r + 1] = c[r + 1]!;
+    w[r + 2] = c[r + 2]!;
+    w[r + 3] = c[r + 3]!;
+    return 1 << a;
+  }
+
+  /** Whether the offsets written last are all zero (the rest lattice). */
+  private atRest(): boolean {
+    const w = this.written;
+    for (let k = 0; k < 12; k++) if (w[k] !== 0) return false;
+    return true;
+  }
 }
 
-/** Writes the separable offsets, [4 · axis + index], to all 64 control points. */
-function expand(c: Float64Array, lattice: Float64Array): void {
-  // The x offsets in locals, the i loop written out (as in axis-bend.ts's emit).
+const ALL_AXES = 7;
+
+/**
+ * Writes axis a's separable offsets (c[4a + the point's index along a]) to that component of all
+ * 64 control points; the other two components are left alone.
+ */
+export function expandAxis(c: Float64Array, lattice: Float64Array, a: number): void {
+  const r = 4 * a;
+  // The four points of a row (i = 0 … 3) written out by hand, as in axis-bend.ts's emit.
   const x0 = c[0]!, x1 = c[1]!, x2 = c[2]!, x3 = c[3]!;
-  let w = 0;
-  for (let k = 0; k < 4; k++) {
-    const z = c[8 + k]!;
+  for (let k = 0, w = a; k < 4; k++) {
     for (let j = 0; j < 4; j++, w += 12) {
-      const y = c[4 + j]!;
-      lattice[w] = x0; lattice[w + 1] = y; lattice[w + 2] = z;
-      lattice[w + 3] = x1; lattice[w + 4] = y; lattice[w + 5] = z;
-      lattice[w + 6] = x2; lattice[w + 7] = y; lattice[w + 8] = z;
-      lattice[w + 9] = x3; lattice[w + 10] = y; lattice[w + 11] = z;
+      if (a === 0) {
+        lattice[w] = x0; lattice[w + 3] = x1; lattice[w + 6] = x2; lattice[w + 9] = x3;
+      } else {
+        const v = c[r + (a === 1 ? j : k)]!;
+        lattice[w] = v; lattice[w + 3] = v; lattice[w + 6] = v; lattice[w + 9] = v;
+      }
     }
   }
 }

@@ -39,7 +39,7 @@ describe('axis bend = general bend', () => {
       const amount = rnd();
       fast.amount[0] = amount; slow.amount[0] = amount;
       const a = new Float64Array(192), b = new Float64Array(192);
-      const wa = fast.writeOver(a, sep), wb = slow.writeOver(b, sep);
+      const wa = fast.writeOver(a, sep, false), wb = slow.writeOver(b, sep);
       expect(wa).toBe(wb);
       for (let i = 0; i < 192; i++) if (!(Math.abs(a[i]! - b[i]!) < 1e-9 * (1 + Math.abs(b[i]!)))) throw new Error(`${n} ${i} ${a[i]} ${b[i]}`);
       const base = Float64Array.from({ length: 192 }, () => rnd());

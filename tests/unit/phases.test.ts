@@ -7,6 +7,7 @@ import { compiledSceneOf, evaluate } from '../../src/engine/evaluate';
 import type { SceneDoc } from '../../src/engine/schema';
 import { linearClip, object, rawScene, restore, track, type Raw } from './helpers/scene';
 import { mulberry32, uniform } from './helpers/random';
+import { principlesStressInput, stressSceneInput } from '../fixtures/stress-scene';
 
 const positionAt = (doc: SceneDoc, t: number, id = 'duck') => evaluate(doc, t).find((p) => p.objectId === id)!.position.clone();
 
@@ -123,5 +124,33 @@ describe('the motion context', () => {
     expect(velocity.toArray()).toEqual([expect.closeTo(2, 6), expect.closeTo(0, 9), expect.closeTo(0, 9)]);
     expect(new Quaternion().angleTo(evaluate(doc, 0.5)[0]!.quaternion)).toBeGreaterThan(1); // half a turn
     expect(new Vector3().copy(evaluate(doc, 0.5)[0]!.position).x).toBeCloseTo(1, 2);
+  });
+});
+
+describe('lattice writes', () => {
+  // The accumulator writes only the axes whose offsets changed since its last write (a hold, a
+  // scale along one axis, a bend's untouched axis); whatever came before, the lattice must be the
+  // one a fresh evaluation writes in full.
+  it('a lattice written in part over earlier frames equals a fresh one, for random time sequences (seed 8)', () => {
+    const random = mulberry32(8);
+    const input = () => stressSceneInput(12, 3) as Raw;
+    // The principle presets too: squash (volume-preserving scale), follow through, arc.
+    const docs = [restore(input()), restore(principlesStressInput(6) as Raw)];
+    for (const doc of docs) {
+      const duration = doc.settings.duration;
+      let t = 0;
+      for (let step = 0; step < 200; step++) {
+        // Playback steps, holds (the same t again), and jumps.
+        const r = random();
+        t = r < 0.2 ? t : r < 0.3 ? uniform(random, -0.5, duration + 0.5) : t + 1 / 30;
+        const incremental = evaluate(doc, t).map((pose) => Array.from(pose.lattice));
+        const fresh = evaluate(structuredClone(doc), t);
+        fresh.forEach((pose, o) => {
+          for (let i = 0; i < pose.lattice.length; i++) {
+            if (incremental[o]![i] !== pose.lattice[i]) throw new Error(`t ${t}, object ${o}, offset ${i}: ${incremental[o]![i]} ≠ ${pose.lattice[i]}`);
+          }
+        });
+      }
+    }
   });
 });

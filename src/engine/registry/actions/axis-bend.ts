@@ -7,7 +7,7 @@
 // tests/unit/bend-axis.test.ts checks it against BendWriter.
 import type { Vector3 } from 'three';
 import { bernstein, boxSize, LATTICE_FLOATS, restCoordinate, type LatticeBox } from '../../ffd';
-import type { LatticeWriter } from '../../lattice-accumulator';
+import { expandAxis, type LatticeWriter } from '../../lattice-accumulator';
 
 /** Per-frame scratch: sin θ_i (0–3) and 1 − cos θ_i (4–7) of the four L layers. */
 const turns = new Float64Array(8);
@@ -25,6 +25,8 @@ export class AxisBendWriter implements LatticeWriter {
   private readonly componentL: number;
   private readonly componentD: number;
   private readonly componentO: number;
+  /** The third axis O: the bend leaves it as the separable map's. */
+  readonly untouchedAxis: number;
   /** Sign of D along its box axis. */
   private readonly signD: number;
   /** s of layer 0 along L, and the spacing of the layers. */
@@ -54,6 +56,7 @@ export class AxisBendWriter implements LatticeWriter {
     this.componentL = lengthAxis;
     this.componentD = directionAxis;
     this.componentO = other;
+    this.untouchedAxis = other;
     this.signD = signD;
     const layer = (axis: number, i: number) => restCoordinate(box, i * STRIDES[axis as 0 | 1 | 2], axis) - center.getComponent(axis);
     this.s0 = layer(lengthAxis, 0);
@@ -98,17 +101,20 @@ export class AxisBendWriter implements LatticeWriter {
   addTo(lattice: Float64Array): void {
     if (!this.turn()) return;
     this.emit(scratch, ZERO_SEPARABLE);
+    expandAxis(ZERO_SEPARABLE, scratch, this.componentO);
     for (let w = 0; w < LATTICE_FLOATS; w++) lattice[w] = lattice[w]! + scratch[w]!;
   }
 
-  writeOver(lattice: Float64Array, separable: Float64Array): boolean {
+  writeOver(lattice: Float64Array, separable: Float64Array, keepUntouched: boolean): boolean {
     if (!this.turn()) return false;
     this.emit(lattice, separable);
+    if (!keepUntouched) expandAxis(separable, lattice, this.componentO);
     return true;
   }
 
   /**
-   * Writes every control point, the separable offsets plus the bend: on the circle of radius
+   * Writes the L and D components of every control point, the separable offsets plus the bend
+   * (the O components are the separable map's, see expandAxis): on the circle of radius
    * r = 1/κ, a point at (s, a) goes to s' = (r − a) sin θ, a' = r − (r − a) cos θ, less the Bend
    * Center's own displacement.
    */
@@ -124,10 +130,10 @@ export class AxisBendWriter implements LatticeWriter {
     }
     pinS *= this.pinO;
     pinA *= this.pinO;
-    const cL = this.componentL, cD = this.componentD, cO = this.componentO;
+    const cL = this.componentL, cD = this.componentD;
     const sL = 3 * this.strideL, sD = 3 * this.strideD, sO = 3 * this.strideO;
     const signD = this.signD, across = this.across;
-    const offL = 4 * cL, offD = 4 * cD, offO = 4 * cO;
+    const offL = 4 * cL, offD = 4 * cD;
     // The four D layers written out by hand: with a, and the separable offset along D, in locals,
     // the loop is half as long as a loop over them (bench: emitting 100 lattices, 0.032 → 0.018 ms).
     const a0 = across[0]!, a1 = across[1]!, a2 = across[2]!, a3 = across[3]!;
@@ -141,12 +147,11 @@ export class AxisBendWriter implements LatticeWriter {
       const e0 = d0 + signD * (baseA - a0 * versine), e1 = d1 + signD * (baseA - a1 * versine);
       const e2 = d2 + signD * (baseA - a2 * versine), e3 = d3 + signD * (baseA - a3 * versine);
       for (let o = 0; o < 4; o++) {
-        const z = separable[offO + o]!;
         let v = i * sL + o * sO;
-        lattice[v + cL] = l0; lattice[v + cD] = e0; lattice[v + cO] = z; v += sD;
-        lattice[v + cL] = l1; lattice[v + cD] = e1; lattice[v + cO] = z; v += sD;
-        lattice[v + cL] = l2; lattice[v + cD] = e2; lattice[v + cO] = z; v += sD;
-        lattice[v + cL] = l3; lattice[v + cD] = e3; lattice[v + cO] = z;
+        lattice[v + cL] = l0; lattice[v + cD] = e0; v += sD;
+        lattice[v + cL] = l1; lattice[v + cD] = e1; v += sD;
+        lattice[v + cL] = l2; lattice[v + cD] = e2; v += sD;
+        lattice[v + cL] = l3; lattice[v + cD] = e3;
       }
     }
   }
