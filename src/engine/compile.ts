@@ -13,7 +13,7 @@ import { bakePath, type BakedPath } from './path';
 import type { Pose } from './pose';
 import { actionModule, actionParamsOf, effectModule, STYLIZATIONS } from './registry';
 import { PHASE_ORDER, type ActionModule, type CurveSite, type ObjectFrame } from './registry/types';
-import type { ClipTiming, ScheduleCursor } from './schedule';
+import { packTimings, type ClipTiming, type PackedTimings, type ScheduleCursor } from './schedule';
 import type { CurvePoint, MotionPath, SceneDoc, Track } from './schema';
 
 export type { Pose } from './pose';
@@ -21,19 +21,20 @@ export type { Pose } from './pose';
 export interface CompiledClip extends ClipTiming {
   curve: PackedCurve;
   /**
-   * What the Action prepared for this clip, one per target (in the track's targets order); null
-   * until the clip first acts, when `prepare` makes it. Preparing every clip up front would hold
+   * What the Action prepares for this clip, one per target (in the track's targets order): made
+   * when the clip first acts (CompiledScene.prepared). Preparing every clip up front would hold
    * the page for seconds when a scene at the clip limit opens.
    */
-  prepared: unknown[] | null;
   prepare: () => unknown[];
 }
 
-export interface CompiledTrack {
+/** A track as the frame loop runs it; its cursor says where its clips are in the scene's tables. */
+export interface CompiledTrack extends ScheduleCursor {
   action: ActionModule;
   targets: Int32Array;
   clips: CompiledClip[];
-  cursor: ScheduleCursor;
+  /** The slot in CompiledScene.prepared of its first clip's first target. */
+  preparedBase: number;
 }
 
 export interface CompiledObject {
@@ -49,6 +50,17 @@ export interface CompiledScene {
   objects: CompiledObject[];
   /** In evaluation order: by phase (position, orientation, lattice, shader), then document order. */
   tracks: CompiledTrack[];
+  /**
+   * Every track's clips, in the order of `tracks`, laid out for the per-frame loop, which then
+   * reads no clip object: their timings, their curves one after another and each clip's
+   * [begin, end) in `curveData`, each clip's curve itself (for the Actions), and what the Action
+   * prepared for each clip and target (undefined until the clip first acts).
+   */
+  timings: PackedTimings;
+  curveData: Float64Array;
+  curveBounds: Int32Array;
+  clipCurves: PackedCurve[];
+  prepared: unknown[];
   frames: ObjectFrame[];
   poses: Pose[];
 }
@@ -123,16 +135,16 @@ export function compileScene(doc: SceneDoc): CompiledScene {
       duration: clip.duration,
       reverse: clip.direction === 'reverse',
       curve: packCurve(points),
-      prepared: null,
       prepare: () => {
         const params = actionParamsOf(track.stylization, cluster.action, clip.params);
         return Array.from(targets, (o) => action.prepare(params, { box: objects[o]!.box, rotation: objects[o]!.baseQuaternion, path }));
       },
     }));
-    return { action, targets, clips, cursor: { index: 0 } };
+    return { action, targets, clips, first: 0, count: clips.length, index: 0, preparedBase: 0 };
   });
   // A stable sort: within a phase, document order (Rotate clips compose in track order).
   tracks.sort((a, b) => PHASE_ORDER[a.action.phase] - PHASE_ORDER[b.action.phase]);
+  const packed = packClips(tracks);
 
   const poses: Pose[] = doc.objects.map((o) => ({
     objectId: o.id,
@@ -156,7 +168,27 @@ export function compileScene(doc: SceneDoc): CompiledScene {
     lattice: new LatticeAccumulator(object.box, latticeTracks[o]!),
   }));
   const curves = new Map(allSites.map((site) => [site.clip.id, site.points]));
-  return { curves, objects, tracks, frames, poses };
+  return { curves, objects, tracks, ...packed, frames, poses };
+}
+
+/** The scene's clips laid out in evaluation order (CompiledScene.timings …); sets each track's first clip and slot. */
+function packClips(tracks: CompiledTrack[]): Pick<CompiledScene, 'timings' | 'curveData' | 'curveBounds' | 'clipCurves' | 'prepared'> {
+  const clips = tracks.flatMap((track) => track.clips);
+  const curveData = new Float64Array(clips.reduce((n, clip) => n + clip.curve.length, 0));
+  const curveBounds = new Int32Array(clips.length * 2);
+  let first = 0, begin = 0, slots = 0;
+  for (const track of tracks) {
+    track.first = first;
+    track.preparedBase = slots;
+    slots += track.clips.length * track.targets.length;
+    for (const clip of track.clips) {
+      curveData.set(clip.curve, begin);
+      curveBounds[2 * first] = begin;
+      curveBounds[2 * first + 1] = begin += clip.curve.length;
+      first++;
+    }
+  }
+  return { timings: packTimings(clips), curveData, curveBounds, clipCurves: clips.map((clip) => clip.curve), prepared: new Array<unknown>(slots).fill(undefined) };
 }
 
 const sortedPoints = (points: readonly CurvePoint[]) => [...points].sort((a, b) => a.time - b.time);

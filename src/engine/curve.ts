@@ -33,26 +33,31 @@ export interface CurveSample {
  * engine does not inline is boxed, an allocation per call.
  */
 export function sampleCurve(curve: PackedCurve, out: CurveSample, withSlope: boolean): void {
+  sampleCurveIn(curve, 0, curve.length, out, withSlope);
+}
+
+/** sampleCurve on the packed curve at data[begin … end) (compile packs a scene's curves in a row). */
+export function sampleCurveIn(data: Float64Array, begin: number, end: number, out: CurveSample, withSlope: boolean): void {
   const t = out.local;
-  const lastIndex = curve.length - STRIDE;
-  if (t <= curve[0]! || t >= curve[lastIndex]!) {
-    out.progress = t <= curve[0]! ? curve[1]! : curve[lastIndex + 1]!;
+  const first = begin, last = end - STRIDE;
+  if (t <= data[first]! || t >= data[last]!) {
+    out.progress = t <= data[first]! ? data[first + 1]! : data[last + 1]!;
     // At an end point itself the curve is still defined one-sidedly: its slope is the end tangent.
-    out.progressRate = !withSlope ? 0 : t === curve[0]! ? curve[3]! : t === curve[lastIndex]! ? curve[lastIndex + 2]! : 0;
+    out.progressRate = !withSlope ? 0 : t === data[first]! ? data[first + 3]! : t === data[last]! ? data[last + 2]! : 0;
     return;
   }
   // The segment [a, b] holding t, indices stepped by the stride (no division on the way).
-  let a = 0;
-  while (a < lastIndex - STRIDE && t >= curve[a + STRIDE]!) a += STRIDE;
+  let a = first;
+  while (a < last - STRIDE && t >= data[a + STRIDE]!) a += STRIDE;
   const b = a + STRIDE;
-  const t0 = curve[a]!;
-  const dt = curve[b]! - t0;
+  const t0 = data[a]!;
+  const dt = data[b]! - t0;
   if (dt <= 0) {
-    out.progress = curve[b + 1]!;
+    out.progress = data[b + 1]!;
     out.progressRate = 0;
     return;
   }
-  const p0 = curve[a + 1]!, m0 = curve[a + 3]!, p1 = curve[b + 1]!, m1 = curve[b + 2]!;
+  const p0 = data[a + 1]!, m0 = data[a + 3]!, p1 = data[b + 1]!, m1 = data[b + 2]!;
   const s = (t - t0) / dt;
   const s2 = s * s;
   const s3 = s2 * s;

@@ -5,10 +5,10 @@
 //
 // Phases (registry/types.ts): position (motion paths) and orientation (rotate) write each
 // object's motion context; then the lattice writers, which may read it.
-import { compileScene, type CompiledScene, type Pose } from './compile';
-import { sampleCurve } from './curve';
+import { compileScene, type CompiledClip, type CompiledScene, type Pose } from './compile';
+import { sampleCurveIn } from './curve';
 import type { TrackSample } from './registry/types';
-import { sampleSchedule } from './schedule';
+import { sampleSchedule, TIMING_STRIDE } from './schedule';
 import { trackCluster } from './cluster';
 import { effectModule } from './registry';
 import type { Clip, CurvePoint, SceneDoc, Track } from './schema';
@@ -36,9 +36,14 @@ export function clipCurve(doc: SceneDoc, track: Track, clip: Clip): readonly Cur
   return effectModule(track.stylization).curve({ points: cluster.curve, clip, siblings, index: siblings.indexOf(clip) });
 }
 
+/** Prepares a clip the first time it acts, into its slots (one per target). */
+function prepareClip(prepared: unknown[], slot: number, clip: CompiledClip): void {
+  clip.prepare().forEach((value, n) => (prepared[slot + n] = value));
+}
+
 export function evaluate(doc: SceneDoc, t: number): readonly Pose[] {
   const scene = compiledSceneOf(doc);
-  const { objects, frames, tracks, poses } = scene;
+  const { objects, frames, tracks, poses, timings, curveData, curveBounds, clipCurves, prepared } = scene;
   for (let o = 0; o < frames.length; o++) {
     const frame = frames[o]!;
     const object = objects[o]!;
@@ -61,15 +66,17 @@ export function evaluate(doc: SceneDoc, t: number): readonly Pose[] {
   }
   for (let k = 0; k < tracks.length; k++) {
     const track = tracks[k]!;
-    if (!sampleSchedule(track.clips, t, track.cursor, sample, track.action.hold)) continue;
-    const clip = track.clips[sample.clip]!;
-    sample.start = clip.start;
-    sample.curve = clip.curve;
-    sampleCurve(clip.curve, sample, track.action.usesProgressRate === true && sample.localRate !== 0);
+    if (!sampleSchedule(timings, t, track, sample, track.action.hold)) continue;
+    const at = track.first + sample.clip;
+    sample.start = timings[at * TIMING_STRIDE]!;
+    sample.curve = clipCurves[at]!;
+    sampleCurveIn(curveData, curveBounds[2 * at]!, curveBounds[2 * at + 1]!, sample, track.action.usesProgressRate === true && sample.localRate !== 0);
     sample.progressRate *= sample.localRate;
-    const prepared = clip.prepared ?? (clip.prepared = clip.prepare());
-    for (let n = 0; n < track.targets.length; n++) {
-      track.action.apply(prepared[n], sample, frames[track.targets[n]!]!);
+    const targets = track.targets;
+    const slot = track.preparedBase + sample.clip * targets.length;
+    if (prepared[slot] === undefined) prepareClip(prepared, slot, track.clips[sample.clip]!);
+    for (let n = 0; n < targets.length; n++) {
+      track.action.apply(prepared[slot + n], sample, frames[targets[n]!]!);
     }
   }
   for (let o = 0; o < frames.length; o++) {

@@ -22,6 +22,7 @@ export interface Pose {
   /**
    * 64 control-point offsets from the rest lattice, xyz each (model space). Doubles, so the CPU
    * deformation (tests, collision proxies) keeps the formulas' precision; the GPU gets floats.
+   * Read it, never write it: evaluate rewrites only the parts that changed since its last call.
    */
   lattice: Float64Array;
   /**

@@ -1,12 +1,24 @@
 // The clip schedule of one track (paper §4.1 timeline sequencer, §4.2.1 Clip Direction) and its
 // hold policies (registry/types.ts HoldPolicy).
 import { describe, expect, it } from 'vitest';
-import { sampleSchedule, type ClipTiming, type ScheduleSample } from '../../src/engine/schedule';
+import { packTimings, sampleSchedule as samplePacked, type ClipTiming, type ScheduleSample } from '../../src/engine/schedule';
 import { HOLD_END, type HoldPolicy } from '../../src/engine/registry/types';
 import { mulberry32, uniform, integer } from './helpers/random';
 
 const clip = (start: number, duration: number, reverse = false): ClipTiming => ({ start, duration, reverse });
 const REST: HoldPolicy = { after: 'rest' };
+
+/**
+ * sampleSchedule on a list of clips, packed after another track's two clips (as compile packs a
+ * scene's tracks in a row), with a cursor of just the index.
+ */
+const OTHER_TRACK = [clip(0, 1), clip(9, 1)];
+function sampleSchedule(list: readonly ClipTiming[], t: number, cursor: { index: number }, out: ScheduleSample, hold: HoldPolicy): boolean {
+  const own = { first: OTHER_TRACK.length, count: list.length, index: cursor.index };
+  const found = samplePacked(packTimings([...OTHER_TRACK, ...list]), t, own, out, hold);
+  cursor.index = own.index;
+  return found;
+}
 
 /** The clip and local time at t (the rate is checked on its own). */
 function at(clips: readonly ClipTiming[], t: number, cursor = { index: 0 }, hold = HOLD_END): Omit<ScheduleSample, 'localRate'> {

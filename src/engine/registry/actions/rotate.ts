@@ -15,8 +15,8 @@ const params = z.object({
 });
 
 interface PreparedRotate {
-  start: Vec3;
-  end: Vec3;
+  /** Start Rotation then End Rotation (degrees, xyz), in the prepared object's own array. */
+  angles: Float64Array;
   /** The one axis turned about (a turntable, a roll), or -1 when several are. */
   singleAxis: -1 | 0 | 1 | 2;
 }
@@ -28,12 +28,12 @@ const eulerAngles: [number, number, number, 'XYZ'] = [0.5, 0.5, 0.5, 'XYZ'];
 
 /** Composes the rotation at `at.progress` onto `spin`. Allocation-free. */
 export function composeRotation(r: PreparedRotate, at: { readonly progress: number }, spin: Quaternion): void {
-  const s = r.start, e = r.end;
+  const angles = r.angles;
   const progress = at.progress;
   if (r.singleAxis !== -1) {
     // One half-angle sine and cosine instead of an Euler conversion's six.
     const a = r.singleAxis;
-    const half = (s[a] + (e[a] - s[a]) * progress) * DEG * 0.5;
+    const half = (angles[a]! + (angles[3 + a]! - angles[a]!) * progress) * DEG * 0.5;
     const sin = Math.sin(half);
     turnComponents[0] = a === 0 ? sin : 0;
     turnComponents[1] = a === 1 ? sin : 0;
@@ -42,16 +42,16 @@ export function composeRotation(r: PreparedRotate, at: { readonly progress: numb
     spin.multiply(turn.fromArray(turnComponents));
     return;
   }
-  eulerAngles[0] = (s[0] + (e[0] - s[0]) * progress) * DEG;
-  eulerAngles[1] = (s[1] + (e[1] - s[1]) * progress) * DEG;
-  eulerAngles[2] = (s[2] + (e[2] - s[2]) * progress) * DEG;
+  eulerAngles[0] = (angles[0]! + (angles[3]! - angles[0]!) * progress) * DEG;
+  eulerAngles[1] = (angles[1]! + (angles[4]! - angles[1]!) * progress) * DEG;
+  eulerAngles[2] = (angles[2]! + (angles[5]! - angles[2]!) * progress) * DEG;
   spin.multiply(turn.setFromEuler(euler.fromArray(eulerAngles)));
 }
 
 export function prepareRotate(p: { startRotation: Vec3; endRotation: Vec3 }): PreparedRotate {
   const still = (a: 0 | 1 | 2) => p.startRotation[a] === 0 && p.endRotation[a] === 0;
   const singleAxis = still(1) && still(2) ? 0 : still(0) && still(2) ? 1 : still(0) && still(1) ? 2 : -1;
-  return { start: p.startRotation, end: p.endRotation, singleAxis };
+  return { angles: Float64Array.of(...p.startRotation, ...p.endRotation), singleAxis };
 }
 
 export const rotateAction = defineAction({

@@ -6,7 +6,7 @@
 // scales by s (interpolated from its Start to End Scale) and the other two by 1/√s.
 import { Vector3 } from 'three';
 import { z } from 'zod';
-import { CENTERS, rangedVec3, vec3, type Vec3 } from '../../schema-parts';
+import { CENTERS, rangedVec3, vec3 } from '../../schema-parts';
 import { centerPoint } from '../geometry';
 import { CENTER_OPTIONS, isFreeform } from '../options';
 import { defineAction, HOLD_END } from '../types';
@@ -25,8 +25,9 @@ export const MIN_VOLUME_FACTOR = 0.05;
 
 interface PreparedScale {
   center: Float64Array;
-  start: Vec3;
-  end: Vec3;
+  /** Start Scale and End Scale (xyz), in the prepared object's own arrays. */
+  start: Float64Array;
+  end: Float64Array;
   /** The axis whose scale the other two balance (0, 1, 2), or -1. */
   volumeAxis: number;
 }
@@ -60,7 +61,7 @@ export const scaleAction = defineAction({
   prepare(p, target): PreparedScale {
     const c = centerPoint(target.box, p.scaleCenter, p.scaleCenterPoint, new Vector3());
     const volumeAxis = p.preserveVolume === 'off' ? -1 : 'XYZ'.indexOf(p.preserveVolume);
-    return { center: Float64Array.of(c.x, c.y, c.z), start: p.startScale, end: p.endScale, volumeAxis };
+    return { center: Float64Array.of(c.x, c.y, c.z), start: Float64Array.from(p.startScale), end: Float64Array.from(p.endScale), volumeAxis };
   },
   apply(prepared, sample, frame) {
     const { start: s, end: e } = prepared;
