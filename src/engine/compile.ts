@@ -35,6 +35,9 @@ export interface CompiledTrack extends ScheduleCursor {
   clips: CompiledClip[];
   /** The slot in CompiledScene.prepared of its first clip's first target. */
   preparedBase: number;
+  /** Its targets in CompiledScene.targetList: `targetCount` from `targetStart`. */
+  targetStart: number;
+  targetCount: number;
 }
 
 export interface CompiledObject {
@@ -61,6 +64,8 @@ export interface CompiledScene {
   curveBounds: Int32Array;
   clipCurves: PackedCurve[];
   prepared: unknown[];
+  /** Every track's targets (object indices), in the order of `tracks`. */
+  targetList: Int32Array;
   frames: ObjectFrame[];
   poses: Pose[];
 }
@@ -140,7 +145,7 @@ export function compileScene(doc: SceneDoc): CompiledScene {
         return Array.from(targets, (o) => action.prepare(params, { box: objects[o]!.box, rotation: objects[o]!.baseQuaternion, path }));
       },
     }));
-    return { action, targets, clips, first: 0, count: clips.length, index: 0, preparedBase: 0 };
+    return { action, targets, clips, first: 0, count: clips.length, index: 0, preparedBase: 0, targetStart: 0, targetCount: targets.length };
   });
   // A stable sort: within a phase, document order (Rotate clips compose in track order).
   tracks.sort((a, b) => PHASE_ORDER[a.action.phase] - PHASE_ORDER[b.action.phase]);
@@ -172,14 +177,18 @@ export function compileScene(doc: SceneDoc): CompiledScene {
 }
 
 /** The scene's clips laid out in evaluation order (CompiledScene.timings …); sets each track's first clip and slot. */
-function packClips(tracks: CompiledTrack[]): Pick<CompiledScene, 'timings' | 'curveData' | 'curveBounds' | 'clipCurves' | 'prepared'> {
+function packClips(tracks: CompiledTrack[]): Pick<CompiledScene, 'timings' | 'curveData' | 'curveBounds' | 'clipCurves' | 'prepared' | 'targetList'> {
   const clips = tracks.flatMap((track) => track.clips);
   const curveData = new Float64Array(clips.reduce((n, clip) => n + clip.curve.length, 0));
   const curveBounds = new Int32Array(clips.length * 2);
-  let first = 0, begin = 0, slots = 0;
+  const targetList = new Int32Array(tracks.reduce((n, track) => n + track.targets.length, 0));
+  let first = 0, begin = 0, slots = 0, targets = 0;
   for (const track of tracks) {
     track.first = first;
     track.preparedBase = slots;
+    track.targetStart = targets;
+    targetList.set(track.targets, targets);
+    targets += track.targets.length;
     slots += track.clips.length * track.targets.length;
     for (const clip of track.clips) {
       curveData.set(clip.curve, begin);
@@ -188,7 +197,7 @@ function packClips(tracks: CompiledTrack[]): Pick<CompiledScene, 'timings' | 'cu
       first++;
     }
   }
-  return { timings: packTimings(clips), curveData, curveBounds, clipCurves: clips.map((clip) => clip.curve), prepared: new Array<unknown>(slots).fill(undefined) };
+  return { timings: packTimings(clips), curveData, curveBounds, clipCurves: clips.map((clip) => clip.curve), prepared: new Array<unknown>(slots).fill(undefined), targetList };
 }
 
 const sortedPoints = (points: readonly CurvePoint[]) => [...points].sort((a, b) => a.time - b.time);

@@ -43,7 +43,7 @@ function prepareClip(prepared: unknown[], slot: number, clip: CompiledClip): voi
 
 export function evaluate(doc: SceneDoc, t: number): readonly Pose[] {
   const scene = compiledSceneOf(doc);
-  const { objects, frames, tracks, poses, timings, curveData, curveBounds, clipCurves, prepared } = scene;
+  const { objects, frames, tracks, poses, timings, curveData, curveBounds, clipCurves, prepared, targetList } = scene;
   for (let o = 0; o < frames.length; o++) {
     const frame = frames[o]!;
     const object = objects[o]!;
@@ -72,11 +72,11 @@ export function evaluate(doc: SceneDoc, t: number): readonly Pose[] {
     sample.curve = clipCurves[at]!;
     sampleCurveIn(curveData, curveBounds[2 * at]!, curveBounds[2 * at + 1]!, sample, track.action.usesProgressRate === true && sample.localRate !== 0);
     sample.progressRate *= sample.localRate;
-    const targets = track.targets;
-    const slot = track.preparedBase + sample.clip * targets.length;
+    const count = track.targetCount, first = track.targetStart;
+    const slot = track.preparedBase + sample.clip * count;
     if (prepared[slot] === undefined) prepareClip(prepared, slot, track.clips[sample.clip]!);
-    for (let n = 0; n < targets.length; n++) {
-      track.action.apply(prepared[slot + n], sample, frames[targets[n]!]!);
+    for (let n = 0; n < count; n++) {
+      track.action.apply(prepared[slot + n], sample, frames[targetList[first + n]!]!);
     }
   }
   for (let o = 0; o < frames.length; o++) {

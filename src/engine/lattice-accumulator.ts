@@ -30,35 +30,40 @@ export interface LatticeWriter {
 
 const coefficients = new Float64Array(12);
 
+// The accumulator's numbers, in one array (one allocation, read in one stretch):
+/** Rest coordinates of the lattice planes, [4 · axis + index]. */
+const REST = 0;
+/** The separable offsets the lattice holds (see separableAxes), [4 · axis + index]. */
+const WRITTEN = 12;
+/** The composed per-axis affine map of the scalings: x ↦ scale[a] · x + shift[a]. */
+const SCALE = 24;
+const SHIFT = 27;
+
 export class LatticeAccumulator {
-  /** Rest coordinates of the lattice planes, [4 · axis + index]. */
-  private readonly rest = new Float64Array(12);
-  /** The composed per-axis affine map of the scalings: x ↦ scale[a] · x + shift[a]. */
-  private readonly scale = new Float64Array([1, 1, 1]);
-  private readonly shift = new Float64Array(3);
+  private readonly state = new Float64Array(30);
   private scaled = false;
   private readonly writers: (LatticeWriter | null)[];
   private writerCount = 0;
   /**
    * What the lattice holds, per axis: bit a set when axis a holds the separable offsets alone,
-   * `written[4a …]` (the last ones written), so the same offsets need not be written again.
+   * the ones at WRITTEN + 4a (the last written), so the same offsets need not be written again.
    */
   private separableAxes = 0;
-  private readonly written = new Float64Array(12);
 
   constructor(box: LatticeBox, writerCapacity: number) {
-    for (let a = 0; a < 3; a++) for (let q = 0; q < 4; q++) this.rest[4 * a + q] = restCoordinate(box, q * (a === 0 ? 1 : a === 1 ? 4 : 16), a);
+    for (let a = 0; a < 3; a++) for (let q = 0; q < 4; q++) this.state[REST + 4 * a + q] = restCoordinate(box, q * (a === 0 ? 1 : a === 1 ? 4 : 16), a);
+    this.state.fill(1, SCALE, SCALE + 3);
     this.writers = new Array<LatticeWriter | null>(writerCapacity).fill(null);
   }
 
   /** Composes a scaling by `factors` (xyz) about `center` after those added before it. */
   scaleAbout(center: Float64Array, factors: Float64Array): void {
-    const { scale, shift } = this;
+    const state = this.state;
     for (let a = 0; a < 3; a++) {
       // p ↦ c + s (a p + b − c)
       const s = factors[a]!, c = center[a]!;
-      scale[a] = s * scale[a]!;
-      shift[a] = s * (shift[a]! - c) + c;
+      state[SCALE + a] = s * state[SCALE + a]!;
+      state[SHIFT + a] = s * (state[SHIFT + a]! - c) + c;
     }
     this.scaled = true;
   }
@@ -77,16 +82,16 @@ export class LatticeAccumulator {
     // At rest (no clip deforming) and already written as such: nothing to do.
     if (!this.scaled && this.writerCount === 0 && this.separableAxes === ALL_AXES && this.atRest()) return;
     const c = coefficients;
-    const { scale, shift, rest } = this;
+    const state = this.state;
     for (let a = 0, r = 0; a < 3; a++, r += 4) {
-      const s = scale[a]! - 1, b = shift[a]!;
-      c[r] = s * rest[r]! + b;
-      c[r + 1] = s * rest[r + 1]! + b;
-      c[r + 2] = s * rest[r + 2]! + b;
-      c[r + 3] = s * rest[r + 3]! + b;
+      const s = state[SCALE + a]! - 1, b = state[SHIFT + a]!;
+      c[r] = s * state[REST + r]! + b;
+      c[r + 1] = s * state[REST + r + 1]! + b;
+      c[r + 2] = s * state[REST + r + 2]! + b;
+      c[r + 3] = s * state[REST + r + 3]! + b;
       // Reset by hand: TypedArray.fill is a runtime call, dear at this rate.
-      scale[a] = 1;
-      shift[a] = 0;
+      state[SCALE + a] = 1;
+      state[SHIFT + a] = 0;
     }
     this.scaled = false;
     let first = 0;
@@ -114,24 +119,24 @@ export class LatticeAccumulator {
 
   /** Whether axis a of the lattice already holds the separable offsets c[4a …]. */
   private holds(a: number, c: Float64Array): boolean {
-    const w = this.written, r = 4 * a;
-    return (this.separableAxes & (1 << a)) !== 0 && w[r] === c[r] && w[r + 1] === c[r + 1] && w[r + 2] === c[r + 2] && w[r + 3] === c[r + 3];
+    const w = this.state, r = 4 * a, k = WRITTEN + r;
+    return (this.separableAxes & (1 << a)) !== 0 && w[k] === c[r] && w[k + 1] === c[r + 1] && w[k + 2] === c[r + 2] && w[k + 3] === c[r + 3];
   }
 
   /** Notes that axis a now holds c[4a …]; returns its bit. */
   private remember(a: number, c: Float64Array): number {
-    const w = this.written, r = 4 * a;
-    w[r] = c[r]!;
-    w[r + 1] = c[r + 1]!;
-    w[r + 2] = c[r + 2]!;
-    w[r + 3] = c[r + 3]!;
+    const w = this.state, r = 4 * a, k = WRITTEN + r;
+    w[k] = c[r]!;
+    w[k + 1] = c[r + 1]!;
+    w[k + 2] = c[r + 2]!;
+    w[k + 3] = c[r + 3]!;
     return 1 << a;
   }
 
   /** Whether the offsets written last are all zero (the rest lattice). */
   private atRest(): boolean {
-    const w = this.written;
-    for (let k = 0; k < 12; k++) if (w[k] !== 0) return false;
+    const w = this.state;
+    for (let k = WRITTEN; k < WRITTEN + 12; k++) if (w[k] !== 0) return false;
     return true;
   }
 }
