@@ -151,11 +151,12 @@ export function compileScene(doc: SceneDoc): CompiledScene {
   tracks.sort((a, b) => PHASE_ORDER[a.action.phase] - PHASE_ORDER[b.action.phase]);
   const packed = packClips(tracks);
 
-  const poses: Pose[] = doc.objects.map((o) => ({
+  const poses: Pose[] = doc.objects.map((o, i) => ({
     objectId: o.id,
     position: new Vector3(),
     quaternion: new Quaternion(),
-    scale: new Vector3(1, 1, 1),
+    // No Action scales the object itself (Scale clips deform its lattice): its own scale throughout.
+    scale: objects[i]!.baseScale.clone(),
     lattice: new Float64Array(LATTICE_FLOATS),
     trail: { direction: new Vector3(), length: 0.5, appearance: null }, // length a fraction, so a double field; evaluate sets it
   }));

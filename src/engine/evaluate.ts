@@ -49,7 +49,6 @@ export function evaluate(doc: SceneDoc, t: number): readonly Pose[] {
     const object = objects[o]!;
     const motion = frame.motion;
     frame.pose.position.copy(object.basePosition);
-    frame.pose.scale.copy(object.baseScale);
     frame.pose.trail.direction.set(0, 0, 0);
     frame.pose.trail.length = 0;
     frame.pose.trail.appearance = null;

@@ -58,13 +58,16 @@ export class LatticeAccumulator {
 
   /** Composes a scaling by `factors` (xyz) about `center` after those added before it. */
   scaleAbout(center: Float64Array, factors: Float64Array): void {
+    // p ↦ c + s (a p + b − c), per axis (written out, as in scale.ts)
     const state = this.state;
-    for (let a = 0; a < 3; a++) {
-      // p ↦ c + s (a p + b − c)
-      const s = factors[a]!, c = center[a]!;
-      state[SCALE + a] = s * state[SCALE + a]!;
-      state[SHIFT + a] = s * (state[SHIFT + a]! - c) + c;
-    }
+    const sx = factors[0]!, sy = factors[1]!, sz = factors[2]!;
+    const cx = center[0]!, cy = center[1]!, cz = center[2]!;
+    state[SCALE] = sx * state[SCALE]!;
+    state[SCALE + 1] = sy * state[SCALE + 1]!;
+    state[SCALE + 2] = sz * state[SCALE + 2]!;
+    state[SHIFT] = sx * (state[SHIFT]! - cx) + cx;
+    state[SHIFT + 1] = sy * (state[SHIFT + 1]! - cy) + cy;
+    state[SHIFT + 2] = sz * (state[SHIFT + 2]! - cz) + cz;
     this.scaled = true;
   }
 

@@ -41,6 +41,8 @@ export interface BakedPath {
    * distance is a step or two on, where a binary search would take log₂ count.
    */
   steps: Int32Array;
+  /** Steps per unit of distance: count / length (0 on a path of no length). */
+  stepScale: number;
   /** Sample index of each vertex (its first, for a vertex between two segments). */
   vertexSamples: Int32Array;
   length: number;
@@ -144,7 +146,7 @@ export function bakePath(path: MotionPath): BakedPath {
   if (!path.closed) vertexSamples[path.points.length - 1] = count - 1;
   fillZeroTangents(tangents, count);
   transportFrames(points, tangents, normals, distances, count, path.closed);
-  return { count, points, tangents, frames: frameQuaternions(tangents, normals, count), distances, steps: distanceSteps(distances, distance), vertexSamples, length: distance, closed: path.closed };
+  return { count, points, tangents, frames: frameQuaternions(tangents, normals, count), distances, steps: distanceSteps(distances, distance), stepScale: distance > 0 ? count / distance : 0, vertexSamples, length: distance, closed: path.closed };
 }
 
 /** BakedPath.steps: for each of `distances.length` equal steps of `length`, the last sample at or before its start. */
@@ -260,7 +262,7 @@ function locate(path: BakedPath, at: Readonly<PathProgress>): number {
   const { distances, count } = path;
   // The step holding d starts at or before it, so its sample does too; walk on to the last one
   // (and back, should rounding have put the step's start an ulp past d).
-  let lo = path.length > 0 ? path.steps[Math.min(count - 1, Math.floor((d / path.length) * count))]! : 0;
+  let lo = path.steps[Math.min(count - 1, (d * path.stepScale) | 0)]!;
   while (lo < count - 1 && distances[lo + 1]! <= d) lo++;
   while (lo > 0 && distances[lo]! > d) lo--;
   const j = Math.min(lo, path.count - 2);

@@ -68,7 +68,10 @@ export const scaleAction = defineAction({
     const progress = sample.progress;
     const v = prepared.volumeAxis;
     if (v < 0) {
-      for (let a = 0; a < 3; a++) factors[a] = s[a]! + (e[a]! - s[a]!) * progress;
+      // Written out: a loop of three over typed arrays costs more than its body here.
+      factors[0] = s[0]! + (e[0]! - s[0]!) * progress;
+      factors[1] = s[1]! + (e[1]! - s[1]!) * progress;
+      factors[2] = s[2]! + (e[2]! - s[2]!) * progress;
     } else {
       const f = Math.max(MIN_VOLUME_FACTOR, s[v]! + (e[v]! - s[v]!) * progress);
       const balance = 1 / Math.sqrt(f);
