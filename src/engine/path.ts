@@ -11,7 +11,7 @@
 // path never flips or rolls; between samples the frame is their quaternions' normalised lerp.
 import { CatmullRomCurve3, Matrix4, Quaternion, Vector3 } from 'three';
 import type { MotionPath } from './schema';
-import { normalizeInPlace } from './unboxed';
+import { normalizeInPlace, setNormalized } from './unboxed';
 
 /** Sample spacing a smooth segment aims for, in scene units. */
 export const SAMPLE_SPACING = 0.02;
@@ -341,17 +341,11 @@ export function samplePathAndFrameAt(path: BakedPath, at: Readonly<PathProgress>
 function frameAlong(path: BakedPath, j: number, out: Quaternion): Quaternion {
   const f = located[0]!, q = path.frames;
   const a = 4 * j, b = a + 4;
-  const x = q[a]! + (q[b]! - q[a]!) * f;
-  const y = q[a + 1]! + (q[b + 1]! - q[a + 1]!) * f;
-  const z = q[a + 2]! + (q[b + 2]! - q[a + 2]!) * f;
-  const w = q[a + 3]! + (q[b + 3]! - q[a + 3]!) * f;
-  const length = Math.sqrt(x * x + y * y + z * z + w * w);
-  frameComponents[0] = x / length;
-  frameComponents[1] = y / length;
-  frameComponents[2] = z / length;
-  frameComponents[3] = w / length;
-  // Through an array: three's `set` takes doubles as arguments, boxed when V8 does not inline it.
-  return out.fromArray(frameComponents);
+  frameComponents[0] = q[a]! + (q[b]! - q[a]!) * f;
+  frameComponents[1] = q[a + 1]! + (q[b + 1]! - q[a + 1]!) * f;
+  frameComponents[2] = q[a + 2]! + (q[b + 2]! - q[a + 2]!) * f;
+  frameComponents[3] = q[a + 3]! + (q[b + 3]! - q[a + 3]!) * f;
+  return setNormalized(out, frameComponents);
 }
 const frameComponents = new Float64Array(4);
 

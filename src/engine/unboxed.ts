@@ -37,10 +37,21 @@ export function quaternionFromUnitVectors(out: Quaternion, from: Vector3, to: Ve
     y = from.z * to.x - from.x * to.z;
     z = from.x * to.y - from.y * to.x;
   }
-  const size = Math.sqrt(x * x + y * y + z * z + r * r);
-  components[0] = x / size;
-  components[1] = y / size;
-  components[2] = z / size;
-  components[3] = r / size;
-  return out.fromArray(components);
+  components[0] = x;
+  components[1] = y;
+  components[2] = z;
+  components[3] = r;
+  return setNormalized(out, components);
+}
+
+/** Sets `out` to the quaternion `q` (xyzw, not zero) made unit length; `q` is normalised in place. */
+export function setNormalized(out: Quaternion, q: Float64Array): Quaternion {
+  const x = q[0]!, y = q[1]!, z = q[2]!, w = q[3]!;
+  const size = Math.sqrt(x * x + y * y + z * z + w * w);
+  q[0] = x / size;
+  q[1] = y / size;
+  q[2] = z / size;
+  q[3] = w / size;
+  // Through an array: three's `set` takes doubles as arguments.
+  return out.fromArray(q);
 }
