@@ -35,7 +35,7 @@ export interface CompiledTrack extends ScheduleCursor {
   clips: CompiledClip[];
   /** The slot in CompiledScene.prepared of its first clip's first target. */
   preparedBase: number;
-  /** Its targets in CompiledScene.targetList: `targetCount` from `targetStart`. */
+  /** Its targets in CompiledScene.targetList: `targetCount` from `targetStart` (the frame loop reads no `targets` array). */
   targetStart: number;
   targetCount: number;
 }

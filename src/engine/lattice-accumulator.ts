@@ -41,7 +41,6 @@ const SHIFT = 27;
 
 export class LatticeAccumulator {
   private readonly state = new Float64Array(30);
-  private scaled = false;
   private readonly writers: (LatticeWriter | null)[];
   private writerCount = 0;
   /**
@@ -68,7 +67,6 @@ export class LatticeAccumulator {
     state[SHIFT] = sx * (state[SHIFT]! - cx) + cx;
     state[SHIFT + 1] = sy * (state[SHIFT + 1]! - cy) + cy;
     state[SHIFT + 2] = sz * (state[SHIFT + 2]! - cz) + cz;
-    this.scaled = true;
   }
 
   addWriter(writer: LatticeWriter): void {
@@ -82,8 +80,6 @@ export class LatticeAccumulator {
    * written again.
    */
   write(lattice: Float64Array): void {
-    // At rest (no clip deforming) and already written as such: nothing to do.
-    if (!this.scaled && this.writerCount === 0 && this.separableAxes === ALL_AXES && this.atRest()) return;
     const c = coefficients;
     const state = this.state;
     for (let a = 0, r = 0; a < 3; a++, r += 4) {
@@ -96,7 +92,6 @@ export class LatticeAccumulator {
       state[SCALE + a] = 1;
       state[SHIFT + a] = 0;
     }
-    this.scaled = false;
     let first = 0;
     // The commonest case, one bend (with or without scaling), writes each control point once.
     const lead = this.writerCount > 0 ? this.writers[0]! : null;
@@ -135,16 +130,7 @@ export class LatticeAccumulator {
     w[k + 3] = c[r + 3]!;
     return 1 << a;
   }
-
-  /** Whether the offsets written last are all zero (the rest lattice). */
-  private atRest(): boolean {
-    const w = this.state;
-    for (let k = WRITTEN; k < WRITTEN + 12; k++) if (w[k] !== 0) return false;
-    return true;
-  }
 }
-
-const ALL_AXES = 7;
 
 /**
  * Writes axis a's separable offsets (c[4a + the point's index along a]) to that component of all

@@ -18,7 +18,7 @@ export const SAMPLE_SPACING = 0.02;
 /** Samples per smooth segment: at least, and at most. */
 const MIN_SEGMENT_SAMPLES = 4;
 const MAX_SEGMENT_SAMPLES = 256;
-/** Memory bound of one baked path: 48 bytes a sample, so 1.6 MB at most. */
+/** Memory bound of one baked path: 52 bytes a sample, so 1.7 MB at most. */
 export const MAX_PATH_SAMPLES = 32_768;
 
 export interface BakedPath {
@@ -265,7 +265,7 @@ function locate(path: BakedPath, at: Readonly<PathProgress>): number {
   let lo = path.steps[Math.min(count - 1, (d * path.stepScale) | 0)]!;
   while (lo < count - 1 && distances[lo + 1]! <= d) lo++;
   while (lo > 0 && distances[lo]! > d) lo--;
-  const j = Math.min(lo, path.count - 2);
+  const j = Math.min(lo, count - 2);
   const span = distances[j + 1]! - distances[j]!;
   located[0] = span > 0 ? Math.min(1, Math.max(0, (d - distances[j]!) / span)) : 1;
   return j;
@@ -304,7 +304,6 @@ export function samplePathAt(path: BakedPath, at: Readonly<PathProgress>, positi
   lerpAt(path.points, j, position);
   if (tangent) normalizeInPlace(lerpAt(path.tangents, j, tangent));
 }
-
 
 /** The path's rotation-minimising frame at progress u as a rotation taking +X to the tangent and +Y to the frame's normal. */
 export function pathFrame(path: BakedPath, u: number, out: Quaternion): Quaternion {

@@ -133,9 +133,8 @@ describe('lattice writes', () => {
   // one a fresh evaluation writes in full.
   it('a lattice written in part over earlier frames equals a fresh one, for random time sequences (seed 8)', () => {
     const random = mulberry32(8);
-    const input = () => stressSceneInput(12, 3) as Raw;
     // The principle presets too: squash (volume-preserving scale), follow through, arc.
-    const docs = [restore(input()), restore(principlesStressInput(6) as Raw)];
+    const docs = [restore(stressSceneInput(12, 3) as Raw), restore(principlesStressInput(6) as Raw)];
     for (const doc of docs) {
       const duration = doc.settings.duration;
       let t = 0;
