@@ -6,7 +6,8 @@ import { chromium } from '@playwright/test';
 export const CHROMIUM_ARGS = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--no-sandbox'];
 
 /** Serves the build on `port`, launches Chromium and runs `use(page, url)`; stops both after, whatever happens. */
-export async function withBuiltApp(port, use, dist = process.env.SWAY_DIST ?? 'dist') {
+export async function withBuiltApp(port, use) {
+  const dist = process.env.SWAY_DIST ?? 'dist';
   const server = spawn('node_modules/.bin/vite', ['preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock', '--outDir', dist], { stdio: ['ignore', 'ignore', 'inherit'] });
   const url = `http://127.0.0.1:${port}/`;
   let browser;

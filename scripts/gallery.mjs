@@ -7,7 +7,6 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { withBuiltApp } from './built-app.mjs';
 
 const port = Number(process.env.SWAY_GALLERY_PORT ?? 4392);
-const dist = process.env.SWAY_DIST ?? 'dist';
 const FPS = 30;
 
 /**
@@ -49,7 +48,7 @@ await withBuiltApp(port, async (page, url) => {
     writeFileSync(`docs/presets/${shot.file}.png`, Buffer.from(png.split(',')[1], 'base64'));
     console.log(`docs/presets/${shot.file}.png`);
   }
-}, dist);
+});
 
 async function frames(page, count) {
   await page.evaluate((n) => new Promise((resolve) => {

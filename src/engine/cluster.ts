@@ -98,6 +98,6 @@ export function runningCluster(doc: Pick<SceneDoc, 'graphs'>, track: Pick<Track,
  * The cluster whose parameters a track's clips carry. While its graph is incomplete they keep
  * the ones they had; this gives the preset's, for callers that need some schema (new clips).
  */
-export function trackCluster(doc: SceneDoc, track: Track): ResolvedCluster {
+export function trackCluster(doc: Pick<SceneDoc, 'graphs'>, track: Pick<Track, 'graphId' | 'stylization'>): ResolvedCluster {
   return runningCluster(doc, track) ?? presetCluster(track.stylization);
 }

@@ -75,6 +75,16 @@ export function evaluateCurve(curve: PackedCurve, t: number): number {
   return scratch.progress;
 }
 
+/**
+ * The curve's values at `samples` + 1 even steps of [0, 1], for drawing it, and their range
+ * widened to keep 0 and 1 in view (speeds above 1 overshoot).
+ */
+export function sampleCurveValues(points: readonly CurvePoint[], samples: number): { values: number[]; low: number; high: number } {
+  const packed = packCurve(points);
+  const values = Array.from({ length: samples + 1 }, (_, i) => evaluateCurve(packed, i / samples));
+  return { values, low: Math.min(0, ...values), high: Math.max(1, ...values) };
+}
+
 /** Slope d value / d t at `t` (0 outside the curve's range; the end tangent at an end point). */
 export function curveSlope(curve: PackedCurve, t: number): number {
   scratch.local = t;

@@ -132,7 +132,7 @@ export function addClip(doc: SceneDoc, args: AddClipArgs): { doc: SceneDoc; clip
     (t) => t.id === args.trackId && sameTarget(t.target, args.target) && t.stylization === args.stylization && (args.graphId === undefined || t.graphId === args.graphId),
   );
   const graphId = args.graphId ?? dropTrack?.graphId ?? null;
-  const action = dropTrack || graphId !== null ? trackCluster(doc, dropTrack ?? { id: '', target: args.target, stylization: args.stylization, graphId, muted: false, clips: [] }).action : (effectModule(args.stylization).action as ActionType);
+  const action = dropTrack || graphId !== null ? trackCluster(doc, { graphId, stylization: args.stylization }).action : (effectModule(args.stylization).action as ActionType);
   const defaults = defaultClipParams(args.stylization, action);
   let params: ClipParams = defaults;
   if (action === 'motionPath') {

@@ -9,7 +9,6 @@ import { effectNodeOf } from '../../engine/cluster';
 import { ACTION_TYPES, actionModule, effectModule } from '../../engine/registry';
 import { addActionNode, assignGraph, graphUsers, makeGraphUnique, renameGraph, trackGraph } from '../../store/graph-edits';
 import { useScene } from '../../store/scene-store';
-import { useUi } from '../../store/ui-store';
 import { useSceneValue } from '../hooks/useSceneValue';
 import { trackLabel } from '../timeline/track-label';
 import { targetName } from '../timeline/rows';
@@ -65,12 +64,8 @@ export const ClusterHeader = memo(function ClusterHeader({ data }: NodeProps<Hea
   const [adding, setAdding] = useState(false);
   if (!heading) return null;
   const apply = useScene.getState().apply;
-  const select = () => {
-    const track = useScene.getState().doc.tracks.find((t) => t.id === trackId);
-    if (track) useUi.getState().selectTrack(trackId, track.clips.map((c) => c.id));
-  };
   return (
-    <div className={`cluster-header${data.highlighted ? ' highlighted' : ''}`} data-track-id={trackId} onClick={select}>
+    <div className={`cluster-header${data.highlighted ? ' highlighted' : ''}`} data-track-id={trackId}>
       <strong className="cluster-title">{heading.title}</strong>
       <span className="cluster-status" data-testid="graph-status">
         {heading.status}

@@ -4,7 +4,7 @@
 // end points stay at (0, 0) and (1, 1) and their tangents follow the clip's Easing (drawn, not
 // dragged); a custom curve's are free in value. A drag previews live and is one undo step.
 import { memo, useMemo, useRef, type PointerEvent } from 'react';
-import { evaluateCurve, packCurve } from '../../engine/curve';
+import { sampleCurveValues } from '../../engine/curve';
 import type { CurvePoint } from '../../engine/schema';
 import { addCurvePoint, moveCurvePoint, removeCurvePoint, setCurveTangent, type CurveRules } from '../../store/curve-edits';
 import { ownGraph, setAnimationCurve } from '../../store/graph-edits';
@@ -23,15 +23,8 @@ interface Range {
   high: number;
 }
 
-function rangeOf(points: readonly CurvePoint[]): Range {
-  const packed = packCurve(points);
-  let low = 0;
-  let high = 1;
-  for (let i = 0; i <= SAMPLES; i++) {
-    const v = evaluateCurve(packed, i / SAMPLES);
-    low = Math.min(low, v);
-    high = Math.max(high, v);
-  }
+/** The plot's value range: the sampled curve's, with 0 and 1, padded. */
+function paddedRange({ low, high }: Range): Range {
   const pad = (high - low) * 0.08;
   return { low: low - pad, high: high + pad };
 }
@@ -61,13 +54,12 @@ interface Props {
 export const CurveEditor = memo(function CurveEditor({ trackId, nodeId, points, shown, editable, rules }: Props) {
   const svg = useRef<SVGSVGElement>(null);
   const drag = useRef<{ grab: Grab; range: Range; base: readonly CurvePoint[] } | null>(null);
-  const range = useMemo(() => rangeOf(shown), [shown]);
-  const d = useMemo(() => {
-    const packed = packCurve(shown);
-    let path = '';
-    for (let i = 0; i <= SAMPLES; i++) path += `${i === 0 ? 'M' : 'L'}${sx(i / SAMPLES).toFixed(2)} ${sy(evaluateCurve(packed, i / SAMPLES), range).toFixed(2)}`;
-    return path;
-  }, [shown, range]);
+  const { range, d } = useMemo(() => {
+    const sampled = sampleCurveValues(shown, SAMPLES);
+    const r = paddedRange(sampled);
+    const path = sampled.values.map((v, i) => `${i === 0 ? 'M' : 'L'}${sx(i / SAMPLES).toFixed(2)} ${sy(v, r).toFixed(2)}`).join('');
+    return { range: r, d: path };
+  }, [shown]);
 
   /** The pointer in the plot's data coordinates (time, value), under the flow's zoom. */
   const dataAt = (event: PointerEvent | React.MouseEvent, r: Range): [number, number] => {

@@ -32,7 +32,6 @@ import { FitToCluster } from './FitToCluster';
 import { graphView, parseFlowId, type ClusterInfo, type FlowNode } from './graph-view';
 
 const nodeTypes = { animation: AnimationNode, action: ActionNode, effect: EffectNode, cluster: ClusterHeader };
-const HEADER_HEIGHT = 44;
 
 /** Whose clusters the panel shows: the active clip's track's target, else the selected group's row, else the selected object. */
 function panelTarget(doc: SceneDoc, selectedClipIds: readonly string[], groupId: string | null, objectId: string | null): Target | null {
@@ -86,7 +85,7 @@ export function GraphPanel() {
   }, [view.edges, selectedEdges]);
 
   const onNodesChange = useCallback((changes: NodeChange<FlowNode>[]) => setNodes((current) => applyNodeChanges(changes, current)), []);
-  const clusterTop = useCallback((trackId: string) => (view.clusters.find((c) => c.trackId === trackId)?.top ?? 0) + HEADER_HEIGHT, [view.clusters]);
+  const clusterTop = useCallback((trackId: string) => view.clusters.find((c) => c.trackId === trackId)?.bandTop ?? 0, [view.clusters]);
 
   const onNodeDragStop: OnNodeDrag<FlowNode> = useCallback(
     (_event, _node, dragged) => {

@@ -5,7 +5,7 @@
 // plain data the panel compares by substance. An Animation node's curve is not in it: the node
 // reads that itself (animationCurve), so a curve drag changes the one node, not the panel's view.
 import type { Edge, Node } from '@xyflow/react';
-import { effectNodeOf, resolveTrackCluster, runningCluster, type Resolution } from '../../engine/cluster';
+import { effectNodeOf, inputNode, resolveTrackCluster, runningCluster, type Resolution } from '../../engine/cluster';
 import { easedCurvePoints } from '../../engine/curve';
 import { clipCurve } from '../../engine/evaluate';
 import { actionModule, effectModule, needsMotionPath, usesNodeCurve, type ActionType, type Stylization } from '../../engine/registry';
@@ -23,8 +23,9 @@ export interface ClusterInfo {
   trackId: string;
   /** Whether its cluster is complete (its clips run). */
   ok: boolean;
-  /** Flow y of the band's top; node positions are graph-local below it. */
+  /** Flow y of the band's top (its heading), and of where its nodes start: their positions are graph-local below `bandTop`. */
   top: number;
+  bandTop: number;
   highlighted: boolean;
 }
 
@@ -140,12 +141,12 @@ export function graphView(doc: SceneDoc, target: Target | null, selectedClipIds:
     const own = track.graphId === graph.id;
     const resolution = resolveTrackCluster(doc, own ? track : { ...track, graphId: null });
     const highlighted = selectedTrackId === track.id || track.clips.some((c) => selected.has(c.id));
-    clusters.push({ trackId: track.id, ok: resolution.ok, top, highlighted });
-    clusterGraphs.push({ track, graph, resolution });
     const bandTop = top + HEADER_HEIGHT;
+    clusters.push({ trackId: track.id, ok: resolution.ok, top, bandTop, highlighted });
+    clusterGraphs.push({ track, graph, resolution });
     nodes.push({ id: flowId(track.id, '#header'), type: 'cluster', position: { x: 0, y: top }, data: { trackId: track.id, highlighted }, zIndex: 10, draggable: false, selectable: false, deletable: false, connectable: false });
     const effectNode = effectNodeOf(graph);
-    const runningActionId = resolution.ok && effectNode ? graph.edges.find((e) => e.target === effectNode.id && e.targetHandle === 'action')?.source : undefined;
+    const runningActionId = resolution.ok && effectNode ? inputNode(graph, effectNode.id, 'action')?.id : undefined;
     let bottom = 0;
     for (const node of graph.nodes) {
       const base: NodeBase = { trackId: track.id, nodeId: node.id, highlighted };

@@ -1,7 +1,7 @@
 // paper §4.2.1, Figure 5: the Animation Curve, progress over a clip's local time, sampled from
 // the same packed curve the engine evaluates.
 import { useMemo } from 'react';
-import { DEFAULT_CURVE, evaluateCurve, packCurve } from '../../engine/curve';
+import { DEFAULT_CURVE, sampleCurveValues } from '../../engine/curve';
 import { clipCurve } from '../../engine/evaluate';
 import type { Clip, CurvePoint } from '../../engine/schema';
 import { findClip } from '../../store/edits';
@@ -13,11 +13,7 @@ const PAD = { left: 22, right: 8, top: 8, bottom: 18 };
 const SAMPLES = 96;
 
 export function curvePath(points: readonly CurvePoint[]): { d: string; low: number; high: number } {
-  const packed = packCurve(points);
-  const values = Array.from({ length: SAMPLES + 1 }, (_, i) => evaluateCurve(packed, i / SAMPLES));
-  // Speeds above 1 overshoot; keep 0 and 1 in view and widen the range to fit the rest.
-  const low = Math.min(0, ...values);
-  const high = Math.max(1, ...values);
+  const { values, low, high } = sampleCurveValues(points, SAMPLES);
   const x = (t: number) => PAD.left + t * (WIDTH - PAD.left - PAD.right);
   const y = (v: number) => PAD.top + ((high - v) / (high - low)) * (HEIGHT - PAD.top - PAD.bottom);
   const d = values.map((v, i) => `${i === 0 ? 'M' : 'L'}${x(i / SAMPLES).toFixed(2)} ${y(v).toFixed(2)}`).join(' ');

@@ -9,7 +9,7 @@ import { clipsOfActiveKind, isMixed } from '../../store/multi-clip-edits';
 import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';
 import { useSceneValue } from '../hooks/useSceneValue';
-import { runningCluster, trackCluster } from '../../engine/cluster';
+import { presetCluster, runningCluster } from '../../engine/cluster';
 import { graphUsers } from '../../store/graph-edits';
 import { clipInactiveReason } from '../../engine/requirements';
 import { applyTiming } from './clip-edits';
@@ -30,11 +30,12 @@ function clipInspectorView(doc: SceneDoc, selectedClipIds: readonly string[]) {
   const active = locations[0];
   if (!active) return null;
   const { track } = active;
-  const { action, custom } = trackCluster(doc, track);
+  const running = runningCluster(doc, track);
+  const { action, custom } = running ?? presetCluster(track.stylization);
   return {
     locations,
     cluster: { action, custom },
-    running: runningCluster(doc, track) !== null,
+    running: running !== null,
     sharedBy: graphUsers(doc, track.graphId).length,
     graphName: doc.graphs.find((g) => g.id === track.graphId)?.name ?? '',
     inactive: clipInactiveReason(doc, track, active.clip),

@@ -14,7 +14,6 @@ import { useUi } from '../../store/ui-store';
 import { SNAP_PX, TRIM_HANDLE_PX } from './geometry';
 import { fitTimeline } from './zoom';
 import { clipCurveLine } from './clip-curve-line';
-import { trackLabel } from './track-label';
 
 type Mode = 'move' | 'trim-start' | 'trim-end';
 
@@ -47,12 +46,14 @@ const OVERLAP_MESSAGE = 'Clips in one track can’t overlap: the drop was refuse
 
 interface Props {
   track: Track;
+  /** The track's label, as its row shows it. */
+  trackName: string;
   clip: Clip;
   zoom: number;
   selected: boolean;
 }
 
-export const ClipView = memo(function ClipView({ track, clip, zoom, selected }: Props) {
+export const ClipView = memo(function ClipView({ track, trackName, clip, zoom, selected }: Props) {
   const drag = useRef<DragState | null>(null);
   const [refused, setRefused] = useState<{ start: number; duration: number } | null>(null);
 
@@ -116,8 +117,7 @@ export const ClipView = memo(function ClipView({ track, clip, zoom, selected }: 
     if (event.key === 'Escape' && drag.current) finish(false);
   };
 
-  const name = useScene((state) => trackLabel(state.doc, track));
-  const label = clipLabel(track, clip, name);
+  const label = clipLabel(track, clip, trackName);
   const curveLine = useScene((state) => clipCurveLine(state.doc, track, clip));
   // A clip that cannot act (an arc with no motion path under it) is drawn faded, and says why.
   const inactive = useScene((state) => clipInactiveReason(state.doc, track, clip));

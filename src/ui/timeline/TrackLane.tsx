@@ -42,7 +42,7 @@ export const TrackLane = memo(function TrackLane({ row, track, zoom, selectedCli
       </div>
       <div className="tl-lane" data-lane>
         {track.clips.filter((clip) => inWindow({ start: windowStart, end: windowEnd }, clip.start, clip.start + clip.duration)).map((clip) => (
-          <ClipView key={clip.id} track={track} clip={clip} zoom={zoom} selected={selectedClipIds.includes(clip.id)} />
+          <ClipView key={clip.id} track={track} trackName={label} clip={clip} zoom={zoom} selected={selectedClipIds.includes(clip.id)} />
         ))}
       </div>
     </div>

@@ -2,27 +2,18 @@
 // so timing and curve are read together. The line is an SVG path in a 0–100 × 0–1 box stretched
 // over the clip; as a string it changes only when the clip's curve does, so a curve edit
 // re-renders only the clips it changes.
-import { evaluateCurve, packCurve } from '../../engine/curve';
+import { sampleCurveValues } from '../../engine/curve';
 import { clipCurve } from '../../engine/evaluate';
 import type { Clip, SceneDoc, Track } from '../../engine/schema';
 
 const SAMPLES = 40;
 
 export function clipCurveLine(doc: SceneDoc, track: Track, clip: Clip): string {
-  const packed = packCurve(clipCurve(doc, track, clip));
-  const values = new Array<number>(SAMPLES + 1);
-  let low = 0;
-  let high = 1;
-  for (let i = 0; i <= SAMPLES; i++) {
-    // Scene time runs left to right; a Reverse clip plays its curve from the end (paper §4.2.1).
-    const local = clip.direction === 'reverse' ? 1 - i / SAMPLES : i / SAMPLES;
-    const v = evaluateCurve(packed, local);
-    values[i] = v;
-    if (v < low) low = v;
-    if (v > high) high = v;
-  }
+  const { values, low, high } = sampleCurveValues(clipCurve(doc, track, clip), SAMPLES);
+  // Scene time runs left to right; a Reverse clip plays its curve from the end (paper §4.2.1).
+  const at = (i: number) => values[clip.direction === 'reverse' ? SAMPLES - i : i]!;
   const span = high - low || 1;
   let d = '';
-  for (let i = 0; i <= SAMPLES; i++) d += `${i === 0 ? 'M' : 'L'}${((i / SAMPLES) * 100).toFixed(1)} ${((high - values[i]!) / span).toFixed(3)}`;
+  for (let i = 0; i <= SAMPLES; i++) d += `${i === 0 ? 'M' : 'L'}${((i / SAMPLES) * 100).toFixed(1)} ${((high - at(i)) / span).toFixed(3)}`;
   return d;
 }

@@ -7,7 +7,8 @@
 import { useFrame, useThree } from '@react-three/fiber';
 import { useEffect, useMemo, type RefObject } from 'react';
 import { ConeGeometry, CylinderGeometry, Group, Mesh, MeshBasicMaterial, SphereGeometry, Vector3 } from 'three';
-import { useContacts } from '../../store/contacts';
+import type { ContactMarker } from '../../engine/collision/sweep';
+import { useContacts, type ContactsState } from '../../store/contacts';
 import { useScene } from '../../store/scene-store';
 import { useStoreSubscription } from '../hooks/useStoreSubscription';
 import { liveContacts } from './live-contacts';
@@ -43,16 +44,20 @@ function makeArrows() {
 export function ContactArrows({ readout }: { readout: RefObject<HTMLDivElement | null> }) {
   const { root, arrows, dispose } = useMemo(makeArrows, []);
   useEffect(() => dispose, [dispose]);
-  const shown = useMemo(() => ({ signature: -1 }), []);
-  // The viewport draws on demand: hovering or selecting a marker asks for a frame.
+  const shown = useMemo((): { signature: number; focus: ContactsState['hovered']; marker: ContactMarker | undefined } => ({ signature: -1, focus: null, marker: undefined }), []);
+  // The viewport draws on demand: hovering or selecting a marker asks for a frame. The marker in
+  // focus is looked up here, when it changes, not in every frame.
   const invalidate = useThree((state) => state.invalidate);
-  useStoreSubscription(() => invalidate(), [useContacts]);
+  useStoreSubscription(() => {
+    const { hovered, selected, markers } = useContacts.getState();
+    const focus = (shown.focus = hovered ?? selected);
+    shown.marker = focus ? markers.find((m) => m.id === focus.markerId) : undefined;
+    invalidate();
+  }, [useContacts]);
 
   useFrame(() => {
     const count = liveContacts.contactCount;
-    const { hovered, selected, markers } = useContacts.getState();
-    const focus = hovered ?? selected;
-    const marker = focus ? markers.find((m) => m.id === focus.markerId) : undefined;
+    const { focus, marker } = shown;
     const objects = useScene.getState().doc.objects;
     let signature = count;
     let drawn = 0;
