@@ -1,6 +1,7 @@
 import { defineConfig } from 'vitest/config';
 import type { Plugin } from 'vite';
 import react from '@vitejs/plugin-react';
+import { createHash } from 'node:crypto';
 import { fileURLToPath } from 'node:url';
 
 const here = (file: string) => fileURLToPath(new URL(file, import.meta.url));
@@ -19,23 +20,49 @@ const timerClock = {
 };
 
 /**
- * The built page's Content-Security-Policy: only its own scripts (no inline script, no eval);
- * models, textures and share-link data come as blob: and data: URLs. Only for the build: the dev
- * server injects an inline script for React's fast refresh.
+ * The page's Content-Security-Policy: only its own scripts (no inline script, no eval); models,
+ * textures and share-link data come as blob: and data: URLs. The build carries it as a <meta>; the
+ * dev server sends it as a header, with the one exception it needs (devPolicy).
  */
+const POLICY: Record<string, string[]> = {
+  'default-src': ["'self'"],
+  'script-src': ["'self'"],
+  'style-src': ["'self'", "'unsafe-inline'"],
+  'img-src': ["'self'", 'data:', 'blob:'],
+  'connect-src': ["'self'", 'data:', 'blob:'],
+  'worker-src': ["'self'", 'blob:'],
+  'object-src': ["'none'"],
+  'base-uri': ["'self'"],
+  'form-action': ["'none'"],
+};
+
+const policyText = (policy: Record<string, string[]>) => Object.entries(policy).map((directive) => directive.flat().join(' ')).join('; ');
+
+/**
+ * The dev server's policy: React fast refresh's preamble is an inline <script> the dev server
+ * adds to the page, allowed by its hash (not by 'unsafe-inline', so no other inline script runs).
+ * HMR's websocket is same-origin, which connect-src 'self' already allows.
+ */
+function devPolicy(base: string): string {
+  const preamble = createHash('sha256').update(react.preambleCode.replace('__BASE__', base)).digest('base64');
+  return policyText({ ...POLICY, 'script-src': [...POLICY['script-src']!, `'sha256-${preamble}'`] });
+}
+
 const contentSecurityPolicy: Plugin = {
   name: 'sway-content-security-policy',
-  apply: 'build',
-  transformIndexHtml: () => [
-    {
-      tag: 'meta',
-      attrs: {
-        'http-equiv': 'Content-Security-Policy',
-        content: "default-src 'self'; script-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:; connect-src 'self' data: blob:; worker-src 'self' blob:; object-src 'none'; base-uri 'self'; form-action 'none'",
-      },
-      injectTo: 'head-prepend',
-    },
-  ],
+  transformIndexHtml(_html, context) {
+    if (context.server) return;
+    return [{ tag: 'meta', attrs: { 'http-equiv': 'Content-Security-Policy', content: policyText(POLICY) }, injectTo: 'head-prepend' }];
+  },
+  configureServer(server) {
+    const policy = devPolicy(server.config.base);
+    server.middlewares.use((request, response, next) => {
+      // Pages only, as the build's <meta> (a worker's own script would otherwise bring it a policy).
+      const path = new URL(request.url ?? '/', 'http://dev').pathname;
+      if (path.endsWith('/') || path.endsWith('.html')) response.setHeader('Content-Security-Policy', policy);
+      next();
+    });
+  },
 };
 
 export default defineConfig({

@@ -2,10 +2,16 @@
 // mesh of the file baked into its scene position and merged (one draw call per material), then
 // centred and scaled so its largest side is MODEL_SIZE. The same bytes always give the same box,
 // which the document keeps, so the lattice and a missing model's placeholder agree with it.
-import { Box3, BufferAttribute, BufferGeometry, Mesh, MeshStandardMaterial, Vector3, type Material } from 'three';
+// Whatever goes wrong becomes a ModelError in words (model-errors.ts); the glTF JSON is checked
+// before the loader sees it (gltf-checks.ts).
+import { Box3, BufferAttribute, BufferGeometry, LoadingManager, Mesh, MeshStandardMaterial, Vector3, type Material } from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
 import type { CustomModel, Vec3 } from '../engine/schema';
+import { gltfProblem, isDataUri, readGltfJson } from './gltf-checks';
+import { describeModelFailure, ModelError } from './model-errors';
+
+export { ModelError } from './model-errors';
 
 /** Largest side of a normalised model, in scene units (the bundled duck is about 1). */
 export const MODEL_SIZE = 1.2;
@@ -20,28 +26,24 @@ export interface ImportedModel {
   box: { min: Vec3; max: Vec3 };
 }
 
-export class ModelError extends Error {}
-
+/** The model in `bytes`, ready for the lattice; rejects with a ModelError in words, whatever fails. */
 export async function parseModel(bytes: ArrayBuffer, file: string): Promise<ImportedModel> {
-  if (bytes.byteLength > MAX_MODEL_BYTES) {
-    throw new ModelError(`(model): is ${(bytes.byteLength / 1048576).toFixed(1)} MB, more than the ${MAX_MODEL_BYTES / 1048576} MB a model may be`);
-  }
-  const head = new Uint8Array(bytes, 0, Math.min(4, bytes.byteLength));
-  const isGlb = head.length === 4 && String.fromCharCode(...head) === 'glTF';
-  if (!isGlb && !/^\s*\{/.test(new TextDecoder().decode(new Uint8Array(bytes, 0, Math.min(64, bytes.byteLength))))) {
-    throw new ModelError(`(model): “${file}” is neither a binary glTF (.glb) nor a glTF JSON (.gltf) file`);
-  }
-  let gltf: Awaited<ReturnType<GLTFLoader['parseAsync']>>;
   try {
-    // No base path: a .gltf whose buffers or textures are files beside it cannot be resolved.
-    gltf = await new GLTFLoader().parseAsync(bytes, 'sway-model-missing-resource/');
+    return await readModel(bytes, file);
   } catch (error) {
-    const message = String((error as Error)?.message ?? error);
-    if (/sway-model-missing-resource|fetch|Failed to load/i.test(message)) {
-      throw new ModelError(`(model): “${file}” refers to files beside it (buffers or textures); export it as .glb, or as .gltf with embedded data`);
-    }
-    throw new ModelError(`(model): “${file}” could not be read as glTF (${message})`);
+    throw error instanceof ModelError ? error : new ModelError(describeModelFailure(error, file));
   }
+}
+
+async function readModel(bytes: ArrayBuffer, file: string): Promise<ImportedModel> {
+  if (bytes.byteLength > MAX_MODEL_BYTES) {
+    throw new ModelError(`(model): “${file}” is ${(bytes.byteLength / 1048576).toFixed(1)} MB, more than the ${MAX_MODEL_BYTES / 1048576} MB a model may be`);
+  }
+  const read = readGltfJson(bytes, file);
+  if (!read.ok) throw new ModelError(read.problem);
+  const problem = gltfProblem(read.json, file);
+  if (problem) throw new ModelError(problem);
+  const gltf = await new GLTFLoader(offlineManager()).parseAsync(bytes, '');
   const scene = gltf.scene;
   scene.updateMatrixWorld(true);
   const parts: BufferGeometry[] = [];
@@ -50,9 +52,9 @@ export async function parseModel(bytes: ArrayBuffer, file: string): Promise<Impo
   scene.traverse((node) => {
     const mesh = node as Mesh;
     if (!mesh.isMesh || !mesh.geometry?.attributes.position) return;
-    if (parts.length >= MAX_MODEL_MESHES) throw new ModelError(`(model): has more than ${MAX_MODEL_MESHES} meshes`);
+    if (parts.length >= MAX_MODEL_MESHES) throw new ModelError(`(model): “${file}” has more than ${MAX_MODEL_MESHES} meshes`);
     vertices += mesh.geometry.attributes.position.count;
-    if (vertices > MAX_MODEL_VERTICES) throw new ModelError(`(model): has more than ${MAX_MODEL_VERTICES.toLocaleString('en-US')} vertices`);
+    if (vertices > MAX_MODEL_VERTICES) throw new ModelError(`(model): “${file}” has more than ${MAX_MODEL_VERTICES.toLocaleString('en-US')} vertices`);
     parts.push(modelSpacePart(mesh));
     materials.push(standardOf(Array.isArray(mesh.material) ? mesh.material[0] : mesh.material));
   });
@@ -72,6 +74,15 @@ export async function parseModel(bytes: ArrayBuffer, file: string): Promise<Impo
   merged.computeBoundingBox();
   const box = new Box3().copy(merged.boundingBox!);
   return { geometry: merged, materials, box: { min: round(box.min), max: round(box.max) } };
+}
+
+/**
+ * A loading manager that never reaches the network: gltfProblem leaves only data: URIs, and should
+ * any other URL get through, it loads as empty data (and fails as a model) rather than as a
+ * request to Sway's own server.
+ */
+function offlineManager(): LoadingManager {
+  return new LoadingManager().setURLModifier((url) => (isDataUri(url) ? url : 'data:,'));
 }
 
 /** The document's record of a model; the box is rounded so it stays short in links. */

@@ -62,7 +62,7 @@ describe('custom models', () => {
     const bytes = await sampleGlb();
     await expect(parseModel(bytes.slice(0, 200), 'cut.glb')).rejects.toThrow(/could not be read as glTF/);
     const external = JSON.stringify({ asset: { version: '2.0' }, buffers: [{ uri: 'mesh.bin', byteLength: 36 }], bufferViews: [{ buffer: 0, byteLength: 36 }], accessors: [{ bufferView: 0, componentType: 5126, count: 3, type: 'VEC3', min: [0, 0, 0], max: [1, 1, 0] }], meshes: [{ primitives: [{ attributes: { POSITION: 0 } }] }], nodes: [{ mesh: 0 }], scenes: [{ nodes: [0] }], scene: 0 });
-    await expect(parseModel(new TextEncoder().encode(external).buffer, 'split.gltf')).rejects.toThrow(/refers to files beside it|could not be read/);
+    await expect(parseModel(new TextEncoder().encode(external).buffer, 'split.gltf')).rejects.toThrow('(model): “split.gltf” refers to files beside it (buffers[0] “mesh.bin”); export it as .glb, or as .gltf with embedded data');
   });
 
   it('hashes content with SHA-256', async () => {

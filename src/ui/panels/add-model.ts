@@ -2,7 +2,8 @@
 // lattice. The file is checked (size, glTF, mesh limits) before anything changes; on any error
 // the scene stays and the load report says why.
 import { addCustomObject } from '../../store/model-edits';
-import { customModelOf, MAX_MODEL_BYTES, ModelError, parseModel } from '../../io/model-import';
+import { customModelOf, MAX_MODEL_BYTES, parseModel } from '../../io/model-import';
+import { describeModelFailure } from '../../io/model-errors';
 import { putModel, sha256Hex } from '../../io/model-store';
 import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';
@@ -29,7 +30,7 @@ export async function addModelFile(file: File): Promise<boolean> {
   try {
     model = await parseModel(bytes, file.name);
   } catch (error) {
-    return refuse(error instanceof ModelError ? error.message : `(model): could not be read (${String(error)})`);
+    return refuse(describeModelFailure(error, file.name));
   }
   const hash = await sha256Hex(bytes);
   try {
