@@ -77,6 +77,8 @@ export default defineConfig({
         app: here('./index.html'),
         // Test harness: renders a known lattice with the real shader chunk and compares with the CPU FFD.
         ffdCheck: here('./tests/harness/ffd-check.html'),
+        // Test harness: the panels' error boundary around a panel that breaks.
+        panelBoundary: here('./tests/harness/panel-boundary.html'),
       },
     },
   },

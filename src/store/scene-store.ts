@@ -5,6 +5,7 @@ import { create } from 'zustand';
 import type { SceneDoc } from '../engine/schema';
 import { loadDemoScene } from '../io/demo';
 import { parseScene, type ParseResult } from '../io/restore';
+import { newSceneId } from '../io/scene-records';
 
 const HISTORY_LIMIT = 200;
 
@@ -19,9 +20,21 @@ export interface LoadReport {
 
 export type Edit = (doc: SceneDoc) => SceneDoc;
 
-/** One undo step: the document before it, and what the step did ("move clip"). */
+/**
+ * One undo step: the document before it, the scene record that document belongs to, and what the
+ * step did ("move clip"). Opening another scene is a step too, so undo brings back the scene and
+ * its record together: the autosave writes a document only under the id it travels with.
+ */
 export interface HistoryEntry {
   doc: SceneDoc;
+  sceneId: string;
+  label: string;
+}
+
+/** A scene to open: the document, and its record's id when it has one already (a recent scene). */
+export interface OpenScene {
+  doc: SceneDoc;
+  sceneId?: string;
   label: string;
 }
 
@@ -29,6 +42,8 @@ const DEFAULT_LABEL = 'edit';
 
 export interface SceneState {
   doc: SceneDoc;
+  /** The id of the scene record `doc` is autosaved as. Changes only with the document it belongs to. */
+  sceneId: string;
   /** Steps to undo, oldest first; each holds the document before it. */
   past: HistoryEntry[];
   /** Steps to redo, next first; each holds the document after it. */
@@ -59,13 +74,24 @@ export interface SceneState {
   load(input: unknown, source: string): boolean;
   /** `load` for a document already read (by parseSceneOffThread, say). */
   loadResult(result: ParseResult, source: string): boolean;
+  /** Opens another scene as one undo step: a new record unless `sceneId` names one. */
+  open(scene: OpenScene): void;
+  /** Starts over on a scene with no history (the scene a tab starts on). */
+  reset(doc: SceneDoc, sceneId: string): void;
+  /**
+   * Makes this tab's line of work on record `fromId` the work of a new record `toId` (named `name`):
+   * the document and every history step of `fromId`. For when `fromId` cannot be written (another
+   * tab took it over), so the work goes on as a copy.
+   */
+  retarget(fromId: string, toId: string, name: string): void;
   dismissReport(): void;
 }
 
-const pushed = (past: HistoryEntry[], doc: SceneDoc, label: string) => [...past.slice(-HISTORY_LIMIT + 1), { doc, label }];
+const pushed = (past: HistoryEntry[], doc: SceneDoc, sceneId: string, label: string) => [...past.slice(-HISTORY_LIMIT + 1), { doc, sceneId, label }];
 
 export const useScene = create<SceneState>()((set, get) => ({
   doc: loadDemoScene(),
+  sceneId: newSceneId(),
   past: [],
   future: [],
   gestureBase: null,
@@ -74,10 +100,10 @@ export const useScene = create<SceneState>()((set, get) => ({
   loadReport: null,
   apply(edit, label = DEFAULT_LABEL) {
     get().commitGesture();
-    const { doc, past } = get();
+    const { doc, sceneId, past } = get();
     const next = edit(doc);
     if (next === doc) return;
-    set({ doc: next, past: pushed(past, doc, label), future: [] });
+    set({ doc: next, past: pushed(past, doc, sceneId, label), future: [] });
   },
   beginGesture(label = DEFAULT_LABEL, prepare) {
     if (get().gestureBase) return;
@@ -89,10 +115,10 @@ export const useScene = create<SceneState>()((set, get) => ({
     if (gestureStart) set({ doc: edit(gestureStart) });
   },
   commitGesture() {
-    const { gestureBase, gestureLabel, doc, past } = get();
+    const { gestureBase, gestureLabel, doc, sceneId, past } = get();
     if (!gestureBase) return;
     if (doc === gestureBase) set({ gestureBase: null, gestureStart: null });
-    else set({ gestureBase: null, gestureStart: null, past: pushed(past, gestureBase, gestureLabel), future: [] });
+    else set({ gestureBase: null, gestureStart: null, past: pushed(past, gestureBase, sceneId, gestureLabel), future: [] });
   },
   cancelGesture() {
     const { gestureBase } = get();
@@ -100,18 +126,18 @@ export const useScene = create<SceneState>()((set, get) => ({
   },
   undo() {
     get().commitGesture();
-    const { doc, past, future } = get();
+    const { doc, sceneId, past, future } = get();
     const previous = past[past.length - 1];
     if (!previous) return null;
-    set({ doc: previous.doc, past: past.slice(0, -1), future: [{ doc, label: previous.label }, ...future] });
+    set({ doc: previous.doc, sceneId: previous.sceneId, past: past.slice(0, -1), future: [{ doc, sceneId, label: previous.label }, ...future] });
     return previous.label;
   },
   redo() {
     get().commitGesture();
-    const { doc, past, future } = get();
+    const { doc, sceneId, past, future } = get();
     const next = future[0];
     if (!next) return null;
-    set({ doc: next.doc, past: [...past, { doc, label: next.label }], future: future.slice(1) });
+    set({ doc: next.doc, sceneId: next.sceneId, past: [...past, { doc, sceneId, label: next.label }], future: future.slice(1) });
     return next.label;
   },
   load(input, source) {
@@ -122,15 +148,28 @@ export const useScene = create<SceneState>()((set, get) => ({
       set({ loadReport: { source, errors: result.errors, warnings: [] } });
       return false;
     }
-    get().commitGesture();
-    const { doc, past } = get();
-    set({
-      doc: result.doc,
-      past: pushed(past, doc, `open ${source}`),
-      future: [],
-      loadReport: result.warnings.length ? { source, errors: [], warnings: result.warnings, repairs: result.repairs } : null,
-    });
+    get().open({ doc: result.doc, label: `open ${source}` });
+    set({ loadReport: result.warnings.length ? { source, errors: [], warnings: result.warnings, repairs: result.repairs } : null });
     return true;
+  },
+  open({ doc: opened, sceneId: openedId, label }) {
+    get().commitGesture();
+    const { doc, sceneId, past } = get();
+    set({ doc: opened, sceneId: openedId ?? newSceneId(), past: pushed(past, doc, sceneId, label), future: [] });
+  },
+  reset(doc, sceneId) {
+    get().commitGesture();
+    set({ doc, sceneId, past: [], future: [], gestureBase: null, gestureStart: null });
+  },
+  retarget(fromId, toId, name) {
+    get().commitGesture();
+    const move = (entry: HistoryEntry) => (entry.sceneId === fromId ? { ...entry, sceneId: toId } : entry);
+    const { doc, sceneId, past, future } = get();
+    set({
+      ...(sceneId === fromId ? { doc: { ...doc, name }, sceneId: toId } : {}),
+      past: past.map(move),
+      future: future.map(move),
+    });
   },
   dismissReport() {
     set({ loadReport: null });

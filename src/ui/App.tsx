@@ -4,6 +4,8 @@ import { LoadReport } from './panels/LoadReport';
 import { Outliner } from './panels/Outliner';
 import { openSceneFile, saveScene, TopBar } from './panels/TopBar';
 import { TabConflict } from './panels/TabConflict';
+import { StorageNotices } from './panels/StorageNotices';
+import { PanelBoundary } from './PanelBoundary';
 import { ShortcutsPanel } from './panels/ShortcutsPanel';
 import { ToastView } from './panels/ToastView';
 import { useSessionKeys } from './session/useSessionKeys';
@@ -53,23 +55,26 @@ export function App() {
 
   return (
     <div className="app">
-      <TopBar />
+      <PanelBoundary name="top bar"><TopBar /></PanelBoundary>
       <main className="workspace">
-        <LibraryPanel />
-        <Viewport />
+        <PanelBoundary name="library"><LibraryPanel /></PanelBoundary>
+        <PanelBoundary name="viewport"><Viewport /></PanelBoundary>
         <div className="side-column">
-          <Outliner />
-          <Inspector />
+          <PanelBoundary name="objects panel"><Outliner /></PanelBoundary>
+          <PanelBoundary name="inspector"><Inspector /></PanelBoundary>
         </div>
       </main>
       <div className={`bottom-pane${showGraph ? ' with-graph' : ''}`}>
-        <Timeline />
-        {showGraph && <GraphPanel />}
+        <PanelBoundary name="timeline"><Timeline /></PanelBoundary>
+        {showGraph && <PanelBoundary name="node graph"><GraphPanel /></PanelBoundary>}
       </div>
-      <LoadReport />
-      <ToastView />
-      <TabConflict />
-      <ShortcutsPanel />
+      <PanelBoundary name="messages">
+        <StorageNotices />
+        <LoadReport />
+        <ToastView />
+        <TabConflict />
+        <ShortcutsPanel />
+      </PanelBoundary>
     </div>
   );
 }

@@ -79,7 +79,7 @@ test('reload brings the autosaved scene back, without the undo history', async (
   await expect(page.getByRole('button', { name: 'Undo' })).toBeEnabled();
   // The menu lists it once it is kept.
   await page.getByRole('button', { name: 'Scene ▾' }).click();
-  await expect(page.getByRole('menu', { name: 'Scene' }).getByRole('menuitem', { name: /Ball only.*open now/ })).toBeVisible();
+  await expect(page.getByRole('menu', { name: 'Scene' }).getByRole('menuitem', { name: /^Ball only.*open now/ })).toBeVisible();
   await page.keyboard.press('Escape');
 
   await page.reload();
@@ -91,10 +91,11 @@ test('reload brings the autosaved scene back, without the undo history', async (
   expect(ready.source).toBe('autosave');
   console.log(`autosave restored ${ready.ms.toFixed(0)} ms after the app started (${ready.sinceNavigation.toFixed(0)} ms after navigation)`);
 
-  // The demo it replaced is kept too, and can be opened again from Recent scenes.
+  // The demo it replaced was never changed, so it is no record of its own: it stays among the demos.
   await page.getByRole('button', { name: 'Scene ▾' }).click();
-  await expect(page.getByRole('menuitem', { name: /Ball only/ })).toBeDisabled();
-  await page.getByRole('menuitem', { name: /^Bouncing ball \(paper/ }).click();
+  await expect(page.getByRole('menuitem', { name: /^Ball only/ })).toBeDisabled();
+  await expect(page.locator('.recent-row .recent-name')).toHaveText(['Ball only']);
+  await page.getByRole('menuitem', { name: /^Bouncing ball and fish/ }).click();
   await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue(/Bouncing ball/);
   await expect(objectsPanel(page).getByRole('button', { name: /^Fish/ })).toHaveCount(1);
 });
@@ -103,7 +104,7 @@ test('a second tab on the same scene warns, and can take it over', async ({ page
   await openApp(page);
   await openFile(page, 'ball-only.json', ballOnly());
   await page.getByRole('button', { name: 'Scene ▾' }).click();
-  await expect(page.getByRole('menuitem', { name: /Ball only.*open now/ })).toBeVisible();
+  await expect(page.getByRole('menuitem', { name: /^Ball only.*open now/ })).toBeVisible();
   await page.keyboard.press('Escape');
 
   const second = await context.newPage();

@@ -10,7 +10,7 @@ const ballName = () => store().doc.objects.find((o) => o.id === 'ball')!.name;
 const clipStart = (id: string) => store().doc.tracks.flatMap((t) => t.clips).find((c) => c.id === id)!.start;
 
 describe('undo and redo', () => {
-  beforeEach(() => useScene.setState({ doc: loadDemoScene(), past: [], future: [], gestureBase: null, gestureStart: null }));
+  beforeEach(() => useScene.setState({ doc: loadDemoScene(), sceneId: 's-demo', past: [], future: [], gestureBase: null, gestureStart: null }));
 
   it('undoes and redoes a sequence of edits in order', () => {
     store().apply((doc) => renameObject(doc, 'ball', 'One'));
@@ -98,5 +98,35 @@ describe('undo and redo', () => {
     expect(store().load(JSON.stringify({ ...before, name: 'Other' }), 'other.json')).toBe(true);
     store().undo();
     expect(store().doc).toBe(before);
+  });
+
+  it('opening a document starts a record of its own; undo brings back the scene and its record together', () => {
+    const before = store().doc;
+    expect(store().load(JSON.stringify({ ...before, name: 'Opened' }), 'opened.json')).toBe(true);
+    const openedId = store().sceneId;
+    expect(openedId).not.toBe('s-demo');
+    store().apply((doc) => renameObject(doc, 'ball', 'Edited in the opened scene'));
+    expect(store().sceneId).toBe(openedId); // an edit stays in its scene's record
+    store().open({ doc: { ...before, name: 'Keep A' }, sceneId: 's-keep-a', label: 'open “Keep A”' });
+    expect(store().sceneId).toBe('s-keep-a');
+    expect(store().undo()).toBe('open “Keep A”');
+    expect(store().sceneId).toBe(openedId);
+    expect(ballName()).toBe('Edited in the opened scene');
+    store().undo();
+    store().undo();
+    expect(store().sceneId).toBe('s-demo');
+    expect(store().doc).toBe(before);
+    store().redo();
+    expect(store().sceneId).toBe(openedId);
+  });
+
+  it('retargeting moves the open scene and its history of one record to a copy, and no other', () => {
+    store().apply((doc) => renameObject(doc, 'ball', 'One'));
+    store().open({ doc: store().doc, sceneId: 's-other', label: 'open other' });
+    store().apply((doc) => renameObject(doc, 'ball', 'Two'));
+    store().retarget('s-other', 's-copy', 'Other (copy)');
+    expect(store().sceneId).toBe('s-copy');
+    expect(store().doc.name).toBe('Other (copy)');
+    expect(store().past.map((entry) => entry.sceneId)).toEqual(['s-demo', 's-demo', 's-copy']);
   });
 });

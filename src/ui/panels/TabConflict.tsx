@@ -1,6 +1,7 @@
 // Two tabs on one autosaved scene: the second asks before it saves over the first, and a tab whose
 // scene was taken over says it no longer saves.
-import { resolveConflict, useSession } from '../session/session';
+import { resolveConflict } from '../session/session';
+import { useSession } from '../session/session-state';
 
 export function TabConflict() {
   const conflict = useSession((state) => state.conflict);
@@ -8,7 +9,7 @@ export function TabConflict() {
   return (
     <div className="tab-conflict" role="alertdialog" aria-label="Scene open in another tab">
       {conflict === 'open-elsewhere' ? (
-        <p>This scene is open in another tab. Changes made here are not saved, so the two tabs do not overwrite each other.</p>
+        <p>This scene is open in another tab. This tab does not write over it: a change made here goes into a copy of its own.</p>
       ) : (
         <p>This scene is now being edited in another tab, so this tab stopped saving it.</p>
       )}

@@ -4,7 +4,7 @@ import { downloadScene } from '../../io/files';
 import { parseSceneOffThread } from '../../io/parse-off-thread';
 import { MAX_DOCUMENT_BYTES } from '../../io/restore';
 import { useScene } from '../../store/scene-store';
-import { copyLink, startNewSceneRecord } from '../session/session';
+import { copyLink } from '../session/session';
 import { addModelFile, isModelFile } from './add-model';
 import { SceneMenu } from './SceneMenu';
 import { redoStep, undoStep } from '../history-commands';
@@ -27,8 +27,8 @@ export async function openSceneFile(file: File): Promise<void> {
     return refuse(`(file): could not be read (${String(error)})`);
   }
   const result = await parseSceneOffThread(text);
-  // An opened file starts a scene of its own in the autosave; the one it replaces stays in Recent.
-  if (useScene.getState().loadResult(result, file.name)) startNewSceneRecord();
+  // An opened file is a scene of its own (a record of its own); the one it replaces stays in Recent.
+  useScene.getState().loadResult(result, file.name);
 }
 
 export function saveScene(): void {

@@ -1,95 +1,26 @@
-// The tab's working session: which scene it starts on (a link in the address bar beats the
-// autosave, which beats the demo), autosaving the document, the recent scenes, copying a link and
-// the one-tab-per-scene lock. Everything that reads a document goes through parseScene (in a worker).
-import { create } from 'zustand';
-import type { SceneDoc } from '../../engine/schema';
-import { debounced, loadSceneRecord, newSceneId, recentScenes, saveScene, type RecentScene } from '../../io/autosave';
+// The tab's working session: which scene it starts on (a link in the address bar beats the scene
+// this tab last had open, which beats the last saved scene, which beats the demo), opening recent
+// scenes, copying a link. Everything that reads a document goes through parseScene (in a worker);
+// autosave.ts keeps the work.
 import { missingModels } from '../../io/model-store';
+import { openDb } from '../../io/idb';
 import { parseSceneOffThread } from '../../io/parse-off-thread';
+import { bootCandidates } from '../../io/scene-records';
+import { listScenes, readScene, setAside } from '../../io/scene-storage';
 import { decodeSceneHash, formatChars, isSceneHash, makeShareLink } from '../../io/share-link';
 import { downloadScene } from '../../io/files';
+import type { SceneDoc } from '../../engine/schema';
 import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';
 import { useToast } from '../panels/toast';
-import { TabLock } from './tab-lock';
+import { attachFirst, flushAutosave, refreshRecent, rememberRecord, storageRefused, tabScene, watchScene } from './autosave';
+import { addNotice, useSession } from './session-state';
 
-const AUTOSAVE_WAIT_MS = 500;
+export { refreshRecent } from './autosave';
+export { resolveConflict } from './autosave';
 
-export type Conflict = null | 'open-elsewhere' | 'taken-over';
-
-interface SessionState {
-  sceneId: string;
-  /** Whether this tab autosaves: it holds the scene's lock (or the browser has no Web Locks). */
-  saving: boolean;
-  conflict: Conflict;
-  recent: RecentScene[];
-  /** Where the first scene came from and how long restoring it took (the figure in the README). */
-  boot: { source: 'link' | 'autosave' | 'demo'; ms: number } | null;
-}
-
-export const useSession = create<SessionState>()(() => ({
-  sceneId: newSceneId(),
-  saving: false,
-  conflict: null,
-  recent: [],
-  boot: null,
-}));
-
-const lock = new TabLock(() => useSession.setState({ saving: false, conflict: 'taken-over' }));
-
-const saver = debounced(() => {
-  const { saving, sceneId } = useSession.getState();
-  if (!saving) return;
-  saveScene(sceneId, useScene.getState().doc).then(refreshRecent, () => undefined);
-}, AUTOSAVE_WAIT_MS);
-
-export function refreshRecent(): void {
-  recentScenes().then((recent) => useSession.setState({ recent }), () => undefined);
-}
-
-/** Puts a restored document in place with no undo history (it is a new session of it). */
-function replaceDocument(doc: SceneDoc): void {
-  useScene.getState().commitGesture();
-  useScene.setState({ doc, past: [], future: [], gestureBase: null, gestureStart: null });
-  useUi.getState().selectObject(null);
-}
-
-/** Switches autosave to scene record `id`, warning if another tab is editing it. */
-async function attach(id: string): Promise<void> {
-  saver.flush();
-  useSession.setState({ sceneId: id, saving: false, conflict: null });
-  const outcome = await lock.acquire(id);
-  if (useSession.getState().sceneId !== id) return;
-  if (outcome === 'taken-elsewhere') useSession.setState({ conflict: 'open-elsewhere' });
-  else useSession.setState({ saving: true });
-}
-
-/** The user's answer to "this scene is open in another tab". */
-export async function resolveConflict(choice: 'take-over' | 'copy'): Promise<void> {
-  const { sceneId } = useSession.getState();
-  if (choice === 'copy') {
-    await attach(newSceneId());
-    saver.schedule();
-    return;
-  }
-  await lock.acquire(sceneId, true);
-  useSession.setState({ saving: true, conflict: null });
-  saver.schedule();
-}
-
-// The document before the latest change: when that change was opening another scene, this is
-// the last state of the scene it replaced, which its own record must keep.
-let docBeforeLatestChange: SceneDoc | null = null;
-
-/** A document just opened from a file or link starts a scene record of its own. */
-export function startNewSceneRecord(): void {
-  const { sceneId, saving } = useSession.getState();
-  if (saver.pending) {
-    saver.cancel();
-    if (saving && docBeforeLatestChange) void saveScene(sceneId, docBeforeLatestChange).catch(() => undefined);
-  }
-  void attach(newSceneId()).then(() => saver.schedule());
-}
+/** How many saved scenes a tab tries at start before it settles for the demo. */
+const BOOT_TRIES = 10;
 
 /** Reads a `#scene=…` link through the one restore path; on any error the scene stays. */
 export async function openLink(hash: string, atBoot = false): Promise<boolean> {
@@ -104,7 +35,6 @@ export async function openLink(hash: string, atBoot = false): Promise<boolean> {
   if (!useScene.getState().loadResult(await parseSceneOffThread(decoded.text), 'the link')) return false;
   if (atBoot) useScene.setState({ past: [] });
   await reportMissingModels('the link');
-  startNewSceneRecord();
   return true;
 }
 
@@ -121,19 +51,64 @@ export async function reportMissingModels(source: string): Promise<void> {
   useScene.setState({ loadReport: { source, errors: [], warnings: [...(report?.warnings ?? []), ...lines] } });
 }
 
-export async function openRecent(id: string): Promise<void> {
-  const record = await loadSceneRecord(id).catch(() => undefined);
-  const source = record ? `“${record.name}” (autosaved)` : 'the autosaved scene';
-  const result = record ? await parseSceneOffThread(record.text) : { ok: false as const, errors: ['(autosave): this scene is no longer stored'] };
+/** A record read for opening, or why it cannot be: missing, damaged (then it is set aside). */
+async function readForOpening(id: string): Promise<{ ok: true; doc: SceneDoc; revision: number; warnings: string[] } | { ok: false; missing: boolean; reason: string }> {
+  const stored = await readScene(id).catch((error: unknown) => {
+    storageRefused(error);
+    return null;
+  });
+  if (!stored) return { ok: false, missing: false, reason: 'the browser would not read its storage' };
+  if (stored.status === 'missing') return { ok: false, missing: true, reason: 'it is no longer stored (deleted, perhaps in another tab)' };
+  const result = stored.status === 'ok' ? await parseSceneOffThread(stored.scene.text) : { ok: false as const, errors: [stored.reason] };
   if (!result.ok) {
-    useScene.setState({ loadReport: { source, errors: result.errors, warnings: [] } });
+    const reason = result.errors.slice(0, 3).join('; ');
+    await setAside(id, reason).catch(() => false);
+    void refreshRecent();
+    return { ok: false, missing: false, reason: `${reason}. The record is kept aside as it was, not overwritten` };
+  }
+  return { ok: true, doc: result.doc, revision: stored.status === 'ok' ? stored.scene.revision : 0, warnings: result.warnings };
+}
+
+/** Opens a Recent-scenes entry as one undo step; the scene left is saved first. */
+export async function openRecent(id: string): Promise<void> {
+  const name = useSession.getState().recent.find((entry) => entry.id === id)?.name ?? 'the saved scene';
+  const source = `“${name}” (autosaved)`;
+  const read = await readForOpening(id);
+  if (!read.ok) {
+    useScene.setState({ loadReport: { source, errors: [`(autosave): ${read.reason}`], warnings: [] } });
+    if (read.missing) void refreshRecent();
     return;
   }
-  saver.flush();
-  replaceDocument(result.doc);
-  useScene.setState({ loadReport: result.warnings.length ? { source, errors: [], warnings: result.warnings } : null });
-  await attach(id);
+  rememberRecord(id, read.doc, read.revision);
+  useScene.getState().open({ doc: read.doc, sceneId: id, label: `open “${name}”` });
+  useUi.getState().selectObject(null);
+  useScene.setState({ loadReport: read.warnings.length ? { source, errors: [], warnings: read.warnings } : null });
   await reportMissingModels(source);
+}
+
+/** Reopens the scene this tab last had open, else the last saved one that can be read; false if none. */
+async function restoreSavedScene(): Promise<boolean> {
+  const { entries, problems } = await listScenes().catch((error: unknown) => {
+    storageRefused(error);
+    return { entries: [], problems: [] };
+  });
+  useSession.setState({ recent: entries });
+  for (const problem of problems) addNotice(problem, 'save-set-aside');
+  const tabId = tabScene();
+  for (const id of bootCandidates(tabId, entries).slice(0, BOOT_TRIES)) {
+    const name = entries.find((entry) => entry.id === id)?.name ?? 'the scene this tab had open';
+    const read = await readForOpening(id);
+    if (!read.ok) {
+      if (!read.missing) addNotice(`Sway could not restore “${name}”: ${read.reason}.`, 'save-set-aside');
+      else if (id === tabId) addNotice(`The scene this tab had open is no longer stored (deleted, perhaps in another tab), so Sway opened the last one saved.`);
+      continue;
+    }
+    rememberRecord(id, read.doc, read.revision);
+    useScene.getState().reset(read.doc, id);
+    void reportMissingModels(`“${read.doc.name}” (autosaved)`);
+    return true;
+  }
+  return false;
 }
 
 export async function copyLink(): Promise<void> {
@@ -163,42 +138,38 @@ export async function bootSession(): Promise<void> {
   const started = performance.now();
   let source: 'link' | 'autosave' | 'demo' = 'demo';
 
-  window.addEventListener('pagehide', () => saver.flush());
-  document.addEventListener('visibilitychange', () => document.visibilityState === 'hidden' && saver.flush());
+  window.addEventListener('pagehide', flushAutosave);
+  document.addEventListener('visibilitychange', () => document.visibilityState === 'hidden' && flushAutosave());
   window.addEventListener('hashchange', () => {
     if (isSceneHash(location.hash)) void openLink(location.hash).then(clearHash);
   });
 
-  // The link wins; once read it leaves the address bar, so a reload restores the autosave
-  // (which by then holds the linked scene and any edits) rather than the link's original.
-  // A link that cannot be read is reported, and the tab goes on as if it had none.
+  // The demo a tab starts on is not a record until it changes.
+  const first = useScene.getState();
+  rememberRecord(first.sceneId, first.doc, 0, false);
+  watchScene();
+
+  const storage = await openDb().catch((error: unknown) => {
+    storageRefused(error);
+    return null;
+  });
+  if (storage?.newerVersion) {
+    addNotice(
+      `This browser holds scenes saved by a newer version of Sway (storage version ${storage.newerVersion}), which this version cannot read. They are left untouched for that version; work made here is kept apart from them.`,
+    );
+  }
+  // The link wins; once read it leaves the address bar, so a reload reopens the linked scene's own
+  // record (with any edits) rather than the link's original.
   const linked = isSceneHash(location.hash) && (await openLink(location.hash, true));
   if (isSceneHash(location.hash)) clearHash();
-  if (linked) {
-    source = 'link';
-  } else {
-    const [latest] = await recentScenes().catch(() => []);
-    const record = latest ? await loadSceneRecord(latest.id).catch(() => undefined) : undefined;
-    const result = record ? await parseSceneOffThread(record.text) : null;
-    if (record && result?.ok) {
-      source = 'autosave';
-      replaceDocument(result.doc);
-      await attach(record.id);
-      void reportMissingModels(`“${record.name}” (autosaved)`);
-    } else {
-      await attach(useSession.getState().sceneId);
-    }
-  }
+  if (linked) source = 'link';
+  else if (storage && (await restoreSavedScene())) source = 'autosave';
+  if (useScene.getState().sceneId === first.sceneId) await attachFirst(first.sceneId);
+
   const ms = performance.now() - started;
   useSession.setState({ boot: { source, ms } });
   performance.mark('sway:scene-ready', { detail: { source, ms, sinceNavigation: performance.now() } });
-  refreshRecent();
-
-  useScene.subscribe((state, previous) => {
-    if (state.doc === previous.doc) return;
-    docBeforeLatestChange = previous.doc;
-    saver.schedule();
-  });
+  void refreshRecent();
 }
 
 function clearHash(): void {

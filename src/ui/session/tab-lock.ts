@@ -48,3 +48,13 @@ export class TabLock {
     release?.();
   }
 }
+
+/**
+ * Runs `work` holding scene `sceneId`'s lock for its duration (renaming or deleting a scene no tab
+ * has open); answers 'open-elsewhere' without running it when a tab has that scene open.
+ */
+export async function withSceneLock<T>(sceneId: string, work: () => Promise<T>): Promise<T | 'open-elsewhere'> {
+  const locks = typeof navigator !== 'undefined' ? navigator.locks : undefined;
+  if (!locks) return work();
+  return locks.request(lockName(sceneId), { ifAvailable: true }, (lock) => (lock ? work() : ('open-elsewhere' as const)));
+}
