@@ -59,11 +59,52 @@ export function sampleCurveIn(data: Float64Array, begin: number, end: number, ou
   }
   const p0 = data[a + 1]!, m0 = data[a + 3]!, p1 = data[b + 1]!, m1 = data[b + 2]!;
   const s = (t - t0) / dt;
+  const rise = p1 - p0;
+  if (overshoots(rise, m0 * dt, m1 * dt)) {
+    sampleMonotoneSegment(s, p0, rise, dt, (m0 * dt) / rise, (m1 * dt) / rise, out, withSlope);
+    return;
+  }
   const s2 = s * s;
   const s3 = s2 * s;
   out.progress = (2 * s3 - 3 * s2 + 1) * p0 + (s3 - 2 * s2 + s) * dt * m0 + (-2 * s3 + 3 * s2) * p1 + (s3 - s2) * dt * m1;
   // The Hermite basis differentiated, d/dt = (1/dt) d/ds.
   out.progressRate = withSlope ? ((6 * s2 - 6 * s) * (p0 - p1)) / dt + (3 * s2 - 4 * s + 1) * m0 + (3 * s2 - 2 * s) * m1 : 0;
+}
+
+/**
+ * Whether a segment rising by `rise` (either way) with end tangents k0, k1 (in value per segment)
+ * that both go the way it rises leaves its end values: a Hermite segment does once a tangent passes
+ * three times its secant (Fritsch & Carlson 1980). Easing's Start and End Speed reach 10.
+ */
+function overshoots(rise: number, k0: number, k1: number): boolean {
+  if (rise > 0) return k0 >= 0 && k1 >= 0 && (k0 > 3 * rise || k1 > 3 * rise);
+  if (rise < 0) return k0 <= 0 && k1 <= 0 && (k0 < 3 * rise || k1 < 3 * rise);
+  return false;
+}
+
+/** The unit Hermite segment from 0 to 1 with end slopes m0 and m1, at s ∈ [0, 1]. */
+const unitHermite = (s: number, m0: number, m1: number) => s * s * (3 - 2 * s) + s * (1 - s) * ((1 - s) * m0 - s * m1);
+/** Its slope. */
+const unitHermiteSlope = (s: number, m0: number, m1: number) => 6 * s * (1 - s) + (1 - s) * (1 - 3 * s) * m0 + s * (3 * s - 2) * m1;
+
+/** Past this many secants a tangent is held: the warps below stay monotone up to it. */
+const MAX_SECANTS = 12;
+
+/**
+ * A segment whose end slopes α, β (in secants) would overshoot, drawn monotone with those end
+ * slopes: the Hermite with slopes clipped to 3 (monotone) after two warps that each multiply one
+ * end's slope back up — unit Hermites with slopes (r, 1) and (1, r), monotone for r ≤ 4. Below 3
+ * the warps are the identity, so the curve is continuous in α and β; high speeds mean a fast start
+ * or a fast finish, never running past the end.
+ */
+function sampleMonotoneSegment(s: number, p0: number, rise: number, dt: number, alpha: number, beta: number, out: CurveSample, withSlope: boolean): void {
+  const a = Math.min(alpha, MAX_SECANTS), b = Math.min(beta, MAX_SECANTS);
+  const a3 = Math.min(a, 3), b3 = Math.min(b, 3);
+  const r0 = a3 > 0 ? a / a3 : 1, r1 = b3 > 0 ? b / b3 : 1;
+  const u1 = unitHermite(s, r0, 1);
+  const u2 = unitHermite(u1, 1, r1);
+  out.progress = p0 + rise * unitHermite(u2, a3, b3);
+  out.progressRate = withSlope ? (rise * unitHermiteSlope(u2, a3, b3) * unitHermiteSlope(u1, 1, r1) * unitHermiteSlope(s, r0, 1)) / dt : 0;
 }
 
 const scratch: CurveSample = { local: 0.5, progress: 0.5, progressRate: 0.5 };
@@ -77,7 +118,7 @@ export function evaluateCurve(curve: PackedCurve, t: number): number {
 
 /**
  * The curve's values at `samples` + 1 even steps of [0, 1], for drawing it, and their range
- * widened to keep 0 and 1 in view (speeds above 1 overshoot).
+ * widened to keep 0 and 1 in view (a curve drawn in the graph may leave them).
  */
 export function sampleCurveValues(points: readonly CurvePoint[], samples: number): { values: number[]; low: number; high: number } {
   const packed = packCurve(points);

@@ -156,3 +156,60 @@ describe('easedCurvePoints', () => {
     expect(easedCurvePoints(DEFAULT_CURVE, easing('slowOut', 2, 3))).toEqual([point(0, 0, 0, 2), point(1, 1, 0, 0)]);
   });
 });
+
+describe('easing never overshoots (a high speed is a fast start or finish, never past the end)', () => {
+  const MODES: Easing['mode'][] = ['slowIn', 'slowOut', 'none', 'slowInSlowOut'];
+  const SPEEDS = [0, 0.5, 1, 2, 2.9, 3, 3.1, 4, 5, 7.5, 10];
+
+  it('stays within 0–1 and never goes back, for every mode and every Start/End Speed the inspector accepts', () => {
+    const failures: string[] = [];
+    for (const mode of MODES) {
+      for (const startSpeed of SPEEDS) {
+        for (const endSpeed of SPEEDS) {
+          const curve = packCurve(easedCurvePoints(DEFAULT_CURVE, { mode, startSpeed, endSpeed }));
+          let previous = 0;
+          for (let i = 0; i <= 400; i++) {
+            const value = evaluateCurve(curve, i / 400);
+            if (value < previous - 1e-12 || value > 1 + 1e-12 || curveSlope(curve, i / 400) < -1e-9) failures.push(`${mode} ${startSpeed}/${endSpeed} at ${i / 400}: ${value}`);
+            previous = value;
+          }
+        }
+      }
+    }
+    expect(failures).toEqual([]);
+  });
+
+  it('starts at Start Speed and finishes at End Speed, however high (the dash: Slow-out with Start Speed 10)', () => {
+    for (const speed of [4, 6, 10]) {
+      expect(rightSlope(unitCurve(speed, 0), 0)).toBeCloseTo(speed, 3);
+      expect((evaluateCurve(unitCurve(0, speed), 1) - evaluateCurve(unitCurve(0, speed), 1 - H)) / H).toBeCloseTo(speed, 3);
+      expect(rightSlope(unitCurve(speed, speed), 0)).toBeCloseTo(speed, 3);
+    }
+    // Faster is faster: a higher Start Speed is further along at every moment of the first half.
+    for (const t of [0.05, 0.1, 0.2, 0.4]) expect(evaluateCurve(unitCurve(10, 0), t)).toBeGreaterThan(evaluateCurve(unitCurve(5, 0), t));
+    // Slow-out at 10 does not arrive early and park: it is still short of the end at 90 % of the clip.
+    expect(evaluateCurve(unitCurve(10, 0), 0.9)).toBeLessThan(1 - 1e-4);
+  });
+
+  it('is continuous in the speeds: past 3 the curve changes by as little as the speed does', () => {
+    for (const t of [0.1, 0.3, 0.5, 0.7, 0.9]) {
+      expect(Math.abs(evaluateCurve(unitCurve(3 + 1e-6, 0), t) - evaluateCurve(unitCurve(3, 0), t))).toBeLessThan(1e-5);
+      expect(Math.abs(evaluateCurve(unitCurve(3 + 1e-6, 3 + 1e-6), t) - evaluateCurve(unitCurve(3, 3), t))).toBeLessThan(1e-5);
+    }
+  });
+
+  it('its slope is the derivative of its value, in the monotone segments too', () => {
+    for (const [start, end] of [[10, 0], [0, 10], [8, 5], [4, 1]] as const) {
+      const curve = unitCurve(start, end);
+      for (const t of [0.01, 0.2, 0.5, 0.8, 0.99]) {
+        const numeric = (evaluateCurve(curve, t + 1e-6) - evaluateCurve(curve, t - 1e-6)) / 2e-6;
+        expect(curveSlope(curve, t)).toBeCloseTo(numeric, 4);
+      }
+    }
+  });
+
+  it('a curve drawn with tangents against its rise (an anticipation) keeps its overshoot', () => {
+    const pullBack = packCurve([point(0, 0, 0, -2), point(1, 1, 0, 0)]);
+    expect(Math.min(...Array.from({ length: 11 }, (_, i) => evaluateCurve(pullBack, i / 10)))).toBeLessThan(0);
+  });
+});
