@@ -75,6 +75,24 @@ describe('follow through (paper §5.2: Bend Deformation scaled by the object’s
     expect(Math.hypot(...shift)).toBeLessThan(duck.max[1] - duck.min[1]);
   });
 
+  it('bends continuously with the velocity: straight along its length nothing, a near-zero drift nearly nothing, either way', () => {
+    const rising = (drift: number) =>
+      restore(rawScene({
+        objects: [object('duck')],
+        paths: [{ id: 'p', name: 'p', points: [[0, 0, 0], [drift, 3, 0]], smoothness: 0 }],
+        tracks: [track('m', 'motionPath', 'duck', [linearClip('m1', 0, 2, { pathId: 'p' })]), track('f', 'followThrough', 'duck', [linearClip('f1', 0, 2, {})])],
+      }));
+    const size = duck.max[1] - duck.min[1];
+    expect(Math.hypot(...topShift(rising(0), 1))).toBeLessThan(1e-9);
+    // 0.1 mm of sideways drift over 3 m of rise: a bend of that order, not a full one, and the
+    // opposite drift is as small (no flip from one side to the other).
+    const right = topShift(rising(1e-4), 1), left = topShift(rising(-1e-4), 1);
+    expect(Math.hypot(...right)).toBeLessThan(1e-3 * size);
+    expect(Math.hypot(right[0] - left[0], right[1] - left[1], right[2] - left[2])).toBeLessThan(2e-3 * size);
+    // A real sideways motion still bends it against the drift.
+    expect(topShift(rising(3), 1)[0]).toBeLessThan(-0.01 * size);
+  });
+
   it('fades in and out with its clip, so the object rests after it', () => {
     const doc = following(3);
     expect(topShift(doc, 1)[0]).toBeLessThan(-0.01);

@@ -254,6 +254,23 @@ export const bendAction = defineAction({
   apply(prepared, sample, frame) {
     // paper §5.1.3: the bend grows with progress, from rest to the full Bend Factor.
     let amount = sample.progress;
+    const against = prepared.bendAgainst;
+    if (against) {
+      // Against the velocity, in the object's own frame: world = align · base · spin.
+      spin.copy(frame.align).multiply(frame.baseQuaternion).multiply(frame.spin).invert();
+      velocity.copy(frame.motion.velocity).applyQuaternion(spin).divide(frame.baseScale);
+      if (!against.aimAgainst(velocity)) return;
+      // Only the motion across the length axis bends it: its size sets the amount as its direction
+      // sets the bend's, so both fade to nothing together (no flip at a near-zero drift, nothing
+      // moving straight along the length axis). Without By Speed, a drift below a few hundredths of
+      // the object's size per second fades it too.
+      const n = against.across[0]! / Math.max(prepared.size, 1e-9);
+      amount *= prepared.bySpeed ? n / (1 + n) : n / (n + 0.02);
+      if (amount === 0) return;
+      against.amount[0] = amount;
+      frame.lattice.addWriter(against);
+      return;
+    }
     if (prepared.bySpeed) {
       const v = frame.motion.velocity;
       // speedAmount, written out: a number returned from a call the engine does not inline is boxed.
@@ -262,18 +279,8 @@ export const bendAction = defineAction({
     }
     if (amount === 0) return;
     const along = prepared.bendAlong;
-    if (along) {
-      along.amount[0] = amount;
-      frame.lattice.addWriter(along);
-      return;
-    }
-    const against = prepared.bendAgainst;
-    if (!against) return;
-    // Against the velocity, in the object's own frame: world = align · base · spin.
-    spin.copy(frame.align).multiply(frame.baseQuaternion).multiply(frame.spin).invert();
-    velocity.copy(frame.motion.velocity).applyQuaternion(spin).divide(frame.baseScale);
-    if (!against.aimAgainst(velocity)) return;
-    against.amount[0] = amount;
-    frame.lattice.addWriter(against);
+    if (!along) return;
+    along.amount[0] = amount;
+    frame.lattice.addWriter(along);
   },
 });

@@ -15,8 +15,10 @@ const alongDirection = new Float64Array(LATTICE_POINTS);
 export class MotionBendWriter implements LatticeWriter {
   /** This frame's amount, [0]: a typed array, whose stores never box a double (a field's may). */
   readonly amount = new Float64Array(1);
-  /** Unit direction to bend towards this frame (across `length`); set by `aim`. */
+  /** Unit direction to bend towards this frame (across `length`); set by `aimAgainst`. */
   readonly direction = new Vector3();
+  /** [0]: the size of the motion across `length` that `aimAgainst` was given (0 when none). */
+  readonly across = new Float64Array(1);
   /** Each control point relative to the centre, xyz. */
   private readonly rest = new Float64Array(LATTICE_POINTS * 3);
   /** Distinct length coordinates and each point's index into them. */
@@ -54,6 +56,7 @@ export class MotionBendWriter implements LatticeWriter {
     // Field by field: three's set, length and divideScalar pass doubles, which V8 may box.
     const dx = x - along * L.x, dy = y - along * L.y, dz = z - along * L.z;
     const size = Math.sqrt(dx * dx + dy * dy + dz * dz);
+    this.across[0] = size;
     if (size < 1e-9) return false;
     const D = this.direction;
     D.x = dx / size;
