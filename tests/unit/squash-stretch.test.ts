@@ -85,6 +85,20 @@ describe('the ScaleFactor curves (paper §5.2)', () => {
     expect(factorsAt(doc, 2)[1]).toBeCloseTo(1, 9); // back to the initial shape
   });
 
+  it('meets its neighbours where their curves are, in either direction: after a Stretch «, before a Stretch », and played in Reverse', () => {
+    const layouts: [string, Raw[]][] = [
+      ['« squash »', [stretch('in', 0, 1, { stretchFactor: 1.4 }, { direction: 'reverse' }), squash('hit', 1, 0.2, { squashFactor: 0.55 }), stretch('out', 1.2, 0.8, { stretchFactor: 1.2 })]],
+      ['» squash »', [stretch('in', 0, 1, { stretchFactor: 1.4 }), squash('hit', 1, 0.2, { squashFactor: 0.55 }), stretch('out', 1.2, 0.8, { stretchFactor: 1.2 })]],
+      ['» reversed squash «', [stretch('in', 0, 1, { stretchFactor: 1.4 }), squash('hit', 1, 0.2, { squashFactor: 0.55 }, { direction: 'reverse' }), stretch('out', 1.2, 0.8, { stretchFactor: 1.2 }, { direction: 'reverse' })]],
+    ];
+    for (const [name, clips] of layouts) {
+      const doc = ballDoc(clips);
+      for (const edge of [1, 1.2]) {
+        expect(factorsAt(doc, edge - 1e-6)[1], `${name} at ${edge}`).toBeCloseTo(factorsAt(doc, edge + 1e-6)[1], 3);
+      }
+    }
+  });
+
   it('a squash clip with no stretch beside it starts and ends at 1', () => {
     const doc = ballDoc([squash('hit', 1, 0.2, { squashFactor: 0.5 })]);
     const curve = curveOf(doc, 'hit');

@@ -27,8 +27,20 @@ const params = z.object({
 type SquashParams = z.infer<typeof params>;
 
 const isSquash = (clip: Clip) => clip.params.squashOrStretch !== 'stretch';
-const stretchOf = (clip: Clip | undefined) =>
-  clip && clip.params.squashOrStretch === 'stretch' && typeof clip.params.stretchFactor === 'number' ? clip.params.stretchFactor : 1;
+const stretchFactorOf = (clip: Clip | undefined) =>
+  clip && clip.params.squashOrStretch === 'stretch' && typeof clip.params.stretchFactor === 'number' ? clip.params.stretchFactor : null;
+
+/**
+ * paper §5.2: "the Stretch Factor of the preceding stretch clip … This ensures smooth transitions":
+ * the ScaleFactor a stretch clip has where it meets a squash, in scene time. A stretch runs from 1
+ * to its factor, so Stretch » ends at its factor and starts at 1, and Stretch « the other way round.
+ */
+function stretchAt(clip: Clip | undefined, edge: 'start' | 'end'): number {
+  const factor = stretchFactorOf(clip);
+  if (factor === null) return 1;
+  const reversed = clip!.direction === 'reverse';
+  return (edge === 'end') !== reversed ? factor : 1;
+}
 
 /** paper §5.2: the ScaleFactor curve of a stretch or squash clip, with its ends eased by Easing. */
 export function squashCurve({ clip, siblings, index }: CurveInput): CurvePoint[] {
@@ -41,8 +53,10 @@ export function squashCurve({ clip, siblings, index }: CurveInput): CurvePoint[]
       { time: 1, value: p.stretchFactor, inTangent: end * rise, outTangent: 0 },
     ];
   }
-  const before = stretchOf(siblings[index - 1]);
-  const after = stretchOf(siblings[index + 1]);
+  // Where the neighbours are in scene time; a Reverse squash runs its curve from its end.
+  const previous = stretchAt(siblings[index - 1], 'end');
+  const next = stretchAt(siblings[index + 1], 'start');
+  const [before, after] = clip.direction === 'reverse' ? [next, previous] : [previous, next];
   return [
     { time: 0, value: before, inTangent: 0, outTangent: (start * (p.squashFactor - before)) / 0.5 },
     { time: 0.5, value: p.squashFactor, inTangent: 0, outTangent: 0 },
