@@ -135,6 +135,7 @@ export function compileScene(doc: SceneDoc): CompiledScene {
 
   const tracks: CompiledTrack[] = live.map(({ track, cluster, targets, sites }) => {
     const action = actionModule(cluster.action);
+    const groupOffsets = track.target.kind === 'group' ? offsetsFromCentre(Array.from(targets, (o) => objects[o]!.basePosition)) : null;
     const clips = sites.map(({ clip, points }): CompiledClip => ({
       start: clip.start,
       duration: clip.duration,
@@ -142,7 +143,7 @@ export function compileScene(doc: SceneDoc): CompiledScene {
       curve: packCurve(points),
       prepare: () => {
         const params = actionParamsOf(track.stylization, cluster.action, clip.params);
-        return Array.from(targets, (o) => action.prepare(params, { box: objects[o]!.box, rotation: objects[o]!.baseQuaternion, path }));
+        return Array.from(targets, (o, n) => action.prepare(params, { box: objects[o]!.box, rotation: objects[o]!.baseQuaternion, groupOffset: groupOffsets?.[n] ?? null, path }));
       },
     }));
     return { action, targets, clips, first: 0, count: clips.length, index: 0, preparedBase: 0, targetStart: 0, targetCount: targets.length };
@@ -199,6 +200,12 @@ function packClips(tracks: CompiledTrack[]): Pick<CompiledScene, 'timings' | 'cu
     }
   }
   return { timings: packTimings(clips), curveData, curveBounds, clipCurves: clips.map((clip) => clip.curve), prepared: new Array<unknown>(slots).fill(undefined), targetList };
+}
+
+/** Each position less the mean of them all: where each member of a group sits from its centre. */
+function offsetsFromCentre(positions: readonly Vector3[]): Vector3[] {
+  const centre = positions.reduce((sum, p) => sum.add(p), new Vector3()).divideScalar(Math.max(positions.length, 1));
+  return positions.map((p) => p.clone().sub(centre));
 }
 
 const sortedPoints = (points: readonly CurvePoint[]) => [...points].sort((a, b) => a.time - b.time);

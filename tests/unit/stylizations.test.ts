@@ -249,14 +249,32 @@ describe('combining tracks', () => {
     expect(lattice(byGroup, objects, groups, 'ball').every((x) => x === 0)).toBe(true); // not a member
   });
 
-  it('a group motion path moves every member along the path', () => {
+  it('a group motion path moves the group as a whole: its centre along the path, each member keeping its place around it', () => {
     const doc = restore(rawScene({
-      objects: [object('duck'), object('fish', 'fish', { position: [5, 5, 5] })],
+      objects: [object('duck'), object('fish', 'fish', { position: [4, 2, 0] })],
       groups: [{ id: 'g', name: 'g', members: ['duck', 'fish'] }],
       paths: [{ id: 'p', name: 'p', points: [[0, 0, 0], [4, 0, 0]], smoothness: 0 }],
       tracks: [track('t', 'motionPath', 'group:g', [linearClip('c', 0, 1, { pathId: 'p' })])],
     }));
-    for (const id of ['duck', 'fish']) expectVec(poseOf(doc, 0.5, id).position.toArray(), [2, 0, 0], 0.05);
+    // The centre (2, 1, 0) at the path's middle (2, 0, 0): the duck 2 to the left and 1 below, the fish as far the other way.
+    expectVec(poseOf(doc, 0.5, 'duck').position.toArray(), [0, -1, 0], 1e-6);
+    expectVec(poseOf(doc, 0.5, 'fish').position.toArray(), [4, 1, 0], 1e-6);
+  });
+
+  it('a group turned to its path turns as one body', () => {
+    const doc = restore(rawScene({
+      objects: [object('duck'), object('fish', 'fish', { position: [2, 0, 0], rotation: [0, 30, 0] })],
+      groups: [{ id: 'g', name: 'g', members: ['duck', 'fish'] }],
+      // Heading −Z: turning +X onto the path is a quarter turn about +Y.
+      paths: [{ id: 'p', name: 'p', points: [[0, 0, 0], [0, 0, -4]], smoothness: 0 }],
+      tracks: [track('t', 'motionPath', 'group:g', [linearClip('c', 0, 1, { pathId: 'p', rotateToPath: true })])],
+    }));
+    const duck = poseOf(doc, 0.5, 'duck'), fish = poseOf(doc, 0.5, 'fish');
+    // The members 2 apart along X at rest are 2 apart along the path (−Z) now, centred on it.
+    expectVec(duck.position.toArray(), [0, 0, -1], 1e-6);
+    expectVec(fish.position.toArray(), [0, 0, -3], 1e-6);
+    // Each keeps its own rotation relative to the other: the fish still 30° from the duck.
+    expect((duck.quaternion.angleTo(fish.quaternion) * 180) / Math.PI).toBeCloseTo(30, 6);
   });
 
   it('a muted track does nothing', () => {

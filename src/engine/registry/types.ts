@@ -89,6 +89,12 @@ export interface PrepareTarget {
   box: LatticeBox;
   /** The object's base rotation (its own axes in the world). */
   rotation: Quaternion;
+  /**
+   * For a track on a group: where this member rests relative to the group's centre (the mean of
+   * its members' positions), so an Action that places the group moves it as a whole. Null for a
+   * track on one object.
+   */
+  groupOffset: Vector3 | null;
   path(id: string): BakedPath | null;
 }
 

@@ -1,5 +1,7 @@
 // paper §4.2.2 and §5.1.3 Motion Path: moves the object along a 3D spline by mapping progress to a
 // point on it, plus Path Offset; Is Rotate To Path turns the Align Axis onto the path's tangent.
+// On a group ("individually or as groups", §4.2) the group moves as a whole: its centre follows
+// the path, each member keeps its place around the centre, turned with the group.
 // The object's own Align Axis (after its base rotation) follows the path's rotation-minimising
 // frame, keeping the roll the object had at rest. It also records the motion context (position, velocity, tangent, progress) for later phases.
 import { Matrix4, Quaternion, Vector3 } from 'three';
@@ -26,9 +28,12 @@ interface PreparedMotionPath {
    * as +X, the normal nearest up as +Y. path frame · this takes the rest axis onto the tangent.
    */
   restInverse: Quaternion;
+  /** Where a group's member sits from the group's centre; null for a track on one object. */
+  groupOffset: Vector3 | null;
 }
 
 const IDENTITY = new Quaternion();
+const memberOffset = new Vector3();
 
 function restFrameInverse(alignAxis: Vector3, base: Quaternion): Quaternion {
   const axis = alignAxis.clone().applyQuaternion(base).normalize();
@@ -55,7 +60,9 @@ export const motionPathAction = defineAction({
       path: target.path(p.pathId),
       offset: new Vector3(...p.pathOffset),
       rotateToPath: p.rotateToPath,
-      restInverse: restFrameInverse(axisVector(p.alignAxis, new Vector3()), target.rotation),
+      // A group turns as one body: its rest frame is the world's, whatever each member's own rotation.
+      restInverse: restFrameInverse(axisVector(p.alignAxis, new Vector3()), target.groupOffset ? IDENTITY : target.rotation),
+      groupOffset: target.groupOffset,
     };
   },
   apply(prepared, sample, frame) {
@@ -85,6 +92,7 @@ export const motionPathAction = defineAction({
     velocity.y = tangent.y * speed;
     velocity.z = tangent.z * speed;
     motion.position.add(prepared.offset);
+    if (prepared.groupOffset) motion.position.add(memberOffset.copy(prepared.groupOffset).applyQuaternion(frame.align));
     const pose = frame.pose;
     pose.position.copy(motion.position);
     pose.trail.direction.copy(motion.tangent).negate();
