@@ -25,6 +25,8 @@ export const LIMITS = {
   curvePoints: 64,
   nameLength: 120,
   durationSeconds: 3600,
+  /** The shortest clip: shorter ones (1e-320 s, from a hand-edited file) would divide time by almost nothing. */
+  minClipSeconds: 0.001,
 } as const;
 
 export const MODEL_NAMES = Object.keys(modelCatalog) as [string, ...string[]];
@@ -54,7 +56,7 @@ export type Easing = z.infer<typeof easingSchema>;
 export const clipSchema = z.object({
   id,
   start: z.number().min(0).max(LIMITS.durationSeconds),
-  duration: z.number().positive().max(LIMITS.durationSeconds),
+  duration: z.number().min(LIMITS.minClipSeconds).max(LIMITS.durationSeconds),
   direction: z.enum(DIRECTIONS).default('forward'),
   easing: easingSchema.default({ mode: 'slowInSlowOut', startSpeed: 1, endSpeed: 1 }),
   // Validated by io/restore against the Action the track's cluster runs, which it resolves first.

@@ -13,7 +13,7 @@ test('a file with a broken clip loads the rest, names what was dropped, and undo
   await openFile(page, 'broken.json', JSON.stringify(broken));
   const report = page.getByRole('status').filter({ hasText: 'Opened' });
   await expect(report).toContainText('Opened “broken.json” with 1 repair.');
-  await expect(report).toContainText('tracks[0].clips[0].duration: expected a positive number, got -3; dropped clip "ball-path-1"');
+  await expect(report).toContainText('tracks[0].clips[0].duration: expected a number ≥ 0.001, got -3; dropped clip "ball-path-1"');
   await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue('Broken');
   // Without its motion path the ball stays where it stands: far from where the demo had it at 1 s.
   const withoutPath = await findColour(page, 'red');

@@ -122,8 +122,16 @@ describe('an element that cannot be repaired is dropped, with a warning naming i
   it('a clip with a negative duration is dropped, the rest of its track stays', () => {
     const raw = withBend((d) => { d.tracks[0]!.clips = [linearClip('bad', 0, -3, {}), linearClip('good', 2, 1, {})]; });
     const { doc, warnings } = accepted(raw);
-    expect(warnings).toEqual(['tracks[0].clips[0].duration: expected a positive number, got -3; dropped clip "bad"']);
+    expect(warnings).toEqual(['tracks[0].clips[0].duration: expected a number ≥ 0.001, got -3; dropped clip "bad"']);
     expect(doc.tracks[0]!.clips.map((c) => c.id)).toEqual(['good']);
+  });
+
+  it('a clip of a degenerate length (1e-320 s) is dropped by name, and nothing turns NaN', () => {
+    const raw = withBend((d) => { d.tracks[0]!.clips = [linearClip('tiny', 0, 1e-320, {}), linearClip('good', 2, 1, {})]; });
+    const { doc, warnings } = accepted(raw);
+    expect(warnings).toEqual(['tracks[0].clips[0].duration: expected a number ≥ 0.001, got 1e-320; dropped clip "tiny"']);
+    expect(doc.tracks[0]!.clips.map((c) => c.id)).toEqual(['good']);
+    for (const t of [0, 1e-320, 2.5]) for (const pose of evaluate(doc, t)) expect([...pose.lattice, ...pose.position.toArray()].every(Number.isFinite)).toBe(true);
   });
 
   it('quotes only the start of text over a field’s length limit', () => {
