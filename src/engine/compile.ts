@@ -169,7 +169,7 @@ export function compileScene(doc: SceneDoc): CompiledScene {
     baseQuaternion: object.baseQuaternion,
     baseScale: object.baseScale,
     // Numbers start as fractions so V8 stores the fields as doubles (evaluate resets them each frame).
-    motion: { position: new Vector3(), velocity: new Vector3(), tangent: new Vector3(), path: null, progress: 0.5, clipStart: -Infinity, curve: null, local: 0.5 },
+    motion: { position: new Vector3(), velocity: new Vector3(), tangent: new Vector3(), path: null, progress: 0.5, placedBy: -Infinity, curve: null, local: 0.5 },
     align: new Quaternion(),
     spin: new Quaternion(),
     lattice: new LatticeAccumulator(object.box, latticeTracks[o]!),

@@ -14,7 +14,7 @@ import { effectModule } from './registry';
 import type { Clip, CurvePoint, SceneDoc, Track } from './schema';
 
 const compiled = new WeakMap<SceneDoc, CompiledScene>();
-const sample: TrackSample = { progress: 0.5, progressRate: 0.5, clip: 0, local: 0.5, localRate: 0.5, start: 0.5, curve: new Float64Array(8) };
+const sample: TrackSample = { progress: 0.5, progressRate: 0.5, clip: 0, local: 0.5, localRate: 0.5, start: 0.5, end: 0.5, curve: new Float64Array(8) };
 
 export function compiledSceneOf(doc: SceneDoc): CompiledScene {
   let scene = compiled.get(doc);
@@ -57,7 +57,7 @@ export function evaluate(doc: SceneDoc, t: number): readonly Pose[] {
     motion.tangent.set(0, 0, 0);
     motion.path = null;
     motion.progress = 0;
-    motion.clipStart = -Infinity;
+    motion.placedBy = -Infinity;
     motion.curve = null;
     motion.local = 0;
     frame.align.identity();
@@ -68,6 +68,7 @@ export function evaluate(doc: SceneDoc, t: number): readonly Pose[] {
     if (!sampleSchedule(timings, t, track, sample, track.action.hold)) continue;
     const at = track.first + sample.clip;
     sample.start = timings[at * TIMING_STRIDE]!;
+    sample.end = sample.start + timings[at * TIMING_STRIDE + 1]!;
     sample.curve = clipCurves[at]!;
     sampleCurveIn(curveData, curveBounds[2 * at]!, curveBounds[2 * at + 1]!, sample, track.action.usesProgressRate === true && sample.localRate !== 0);
     sample.progressRate *= sample.localRate;

@@ -261,6 +261,23 @@ describe('combining tracks', () => {
     expectVec(poseOf(doc, 0.5, 'fish').position.toArray(), [4, 1, 0], 1e-6);
   });
 
+  it('two motion path tracks hand over: a playing clip beats one that has ended, whichever track it is on', () => {
+    const doc = restore(rawScene({
+      objects: [object('duck')],
+      paths: [
+        { id: 'long', name: 'long', points: [[0, 0, 0], [4, 0, 0]], smoothness: 0 },
+        { id: 'short', name: 'short', points: [[0, 0, 0], [0, 0, 2]], smoothness: 0 },
+      ],
+      tracks: [
+        track('a', 'motionPath', 'duck', [linearClip('a1', 0, 4, { pathId: 'long' })]),
+        track('b', 'motionPath', 'duck', [linearClip('b1', 0.5, 0.5, { pathId: 'short' })]),
+      ],
+    }));
+    expectVec(poseOf(doc, 0.75, 'duck').position.toArray(), [0, 0, 1], 1e-6); // b started last and plays
+    expectVec(poseOf(doc, 2, 'duck').position.toArray(), [2, 0, 0], 1e-6); // b has ended: a, still playing, places it
+    expectVec(poseOf(doc, 5, 'duck').position.toArray(), [4, 0, 0], 1e-6); // both ended: a ended last
+  });
+
   it('a group turned to its path turns as one body', () => {
     const doc = restore(rawScene({
       objects: [object('duck'), object('fish', 'fish', { position: [2, 0, 0], rotation: [0, 30, 0] })],

@@ -36,10 +36,11 @@ export interface MotionContext {
   velocity: Vector3;
   /** Unit tangent of the path at the object's progress (zero without a motion path). */
   tangent: Vector3;
-  /** The motion path placing the object, its progress on it, and its clip's start. */
+  /** The motion path placing the object, and its progress on it. */
   path: BakedPath | null;
   progress: number;
-  clipStart: number;
+  /** The placing clip's precedence among the object's motion path tracks (motion-path.ts), −∞ before any. */
+  placedBy: number;
   /**
    * The Animation curve of the motion path clip placing the object and its local time (flipped
    * for Reverse), for Actions that take the motion path's time (paper Figure 6: staging).
@@ -78,8 +79,9 @@ export interface TrackSample {
   local: number;
   /** d local / dt: ±1 / duration inside the clip, 0 while a clip's end is held. */
   localRate: number;
-  /** The clip's start, in scene seconds. */
+  /** The clip's start and end, in scene seconds. */
   start: number;
+  end: number;
   /** The Animation node's curve for this clip (after its Effect's rewrites). */
   curve: PackedCurve;
 }

@@ -34,6 +34,8 @@ interface PreparedMotionPath {
 
 const IDENTITY = new Quaternion();
 const memberOffset = new Vector3();
+/** Above any clip's end (a scene lasts at most an hour): a playing clip's precedence starts here. */
+const PLAYING = 1e7;
 
 function restFrameInverse(alignAxis: Vector3, base: Quaternion): Quaternion {
   const axis = alignAxis.clone().applyQuaternion(base).normalize();
@@ -69,9 +71,12 @@ export const motionPathAction = defineAction({
     const progress = sample.progress;
     const { path } = prepared;
     const motion = frame.motion;
-    // Among several motion path tracks of one object, the one whose current clip started last wins.
-    if (!path || sample.start < motion.clipStart) return;
-    motion.clipStart = sample.start;
+    // Among several motion path tracks of one object: a clip that is playing beats one holding its
+    // end; of two playing, the one that started last; of two holding, the one that ended last; on
+    // a tie, the later track.
+    const precedence = sample.localRate !== 0 ? PLAYING + sample.start : sample.end;
+    if (!path || precedence < motion.placedBy) return;
+    motion.placedBy = precedence;
     motion.path = path;
     motion.progress = progress;
     motion.curve = sample.curve;
