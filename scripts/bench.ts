@@ -212,6 +212,26 @@ if (!limitResult.ok) throw new Error(limitResult.errors.join('\n'));
 const limitDoc = limitResult.doc;
 report('compile at the clip limit', measure([() => compileScene(limitDoc)], 1, 5, 1)[0]!);
 
+// A ball bouncing 2,000 times: a motion path clip per hop and a squash at each landing, which
+// pauses the hop it overlaps (issue 20: compile was motion clips × squash clips); the same with
+// Scale clips in the squashes' place, which pause nothing, for comparison.
+function bouncesScene(hops: number, stylization: 'squashStretch' | 'scale'): SceneDoc {
+  const result = parseScene({
+    format: 'sway-scene', version: 2, settings: { fps: 30, duration: hops * 0.5 + 1 },
+    objects: [{ id: 'ball', name: 'Ball', model: 'ball' }],
+    paths: [{ id: 'hop', name: 'hop', points: [[0, 0.5, 0], [0.5, 1.5, 0], [1, 0.5, 0]], smoothness: 0.5 }],
+    tracks: [
+      { id: 'm', target: { kind: 'object', id: 'ball' }, stylization: 'motionPath', clips: Array.from({ length: hops }, (_, i) => ({ id: `m${i}`, start: i * 0.5, duration: 0.5, params: { pathId: 'hop' } })) },
+      { id: 's', target: { kind: 'object', id: 'ball' }, stylization, clips: Array.from({ length: hops }, (_, i) => ({ id: `s${i}`, start: i * 0.5 + 0.45, duration: 0.1, params: stylization === 'scale' ? {} : { squashOrStretch: 'squash' } })) },
+    ],
+  });
+  if (!result.ok) throw new Error(result.errors.join('\n'));
+  return result.doc;
+}
+const squashBounces = bouncesScene(2000, 'squashStretch'), scaleBounces = bouncesScene(2000, 'scale');
+report('compile 2000-bounce squash track', measure([() => compileScene(squashBounces)], 1, 7, 1)[0]!);
+report('compile 2000-bounce scale track', measure([() => compileScene(scaleBounces)], 1, 7, 1)[0]!);
+
 // Collisions (issue 9): the whole timeline swept for event markers (what the worker does after
 // an edit), and the live check of one frame during playback, on the demo and on 20 colliding
 // ~2k-triangle objects that move and deform in every frame (10 s at 60 fps).

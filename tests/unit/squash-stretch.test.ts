@@ -143,6 +143,17 @@ describe('pauses in the motion path (paper §5.2, Figure 5c)', () => {
     expect(x(doc, 0.9)).toBeCloseTo(x(doc, 1.1), 9);
   });
 
+  it('hop by hop: each motion path clip pauses under the squashes that overlap it, and only those', () => {
+    const hops = [0, 1, 2].map((i) => linearClip(`m${i}`, i, 1, { pathId: 'p' }));
+    // A squash across the first two hops' boundary, one inside the third.
+    const doc = ballDoc([squash('a', 0.9, 0.2), squash('b', 2.4, 0.2)], [track('m', 'motionPath', 'ball', hops)], [line]);
+    const t = doc.tracks.find((x) => x.id === 'm')!;
+    const times = t.clips.map((clip) => clipCurve(doc, t, clip).map((p) => p.time));
+    expect(times[0]).toEqual([0, 0.9, 1].map((v) => expect.closeTo(v, 9)));
+    expect(times[1]).toEqual([0, 0.1, 1].map((v) => expect.closeTo(v, 9)));
+    expect(times[2]).toEqual([0, 0.4, 0.6, 1].map((v) => expect.closeTo(v, 9)));
+  });
+
   it('adjacent squash clips make one consecutive pause', () => {
     const doc = ballDoc([squash('a', 1.6, 0.4), squash('b', 2, 0.4)], [pathTrack()], [line]);
     const curve = motionCurve(doc);

@@ -72,7 +72,6 @@ interface Pause {
   speedOut: number;
 }
 
-const sameTarget = (a: Track['target'], b: Track['target']) => a.kind === b.kind && a.id === b.id;
 const TOUCH = 1e-6;
 
 /** The squash clips of one target, in scene time, adjacent ones merged into one pause. */
@@ -136,20 +135,46 @@ function toLocal(clip: Clip, start: number, end: number): { start: number; end: 
   return clip.direction === 'reverse' ? { start: 1 - u(b), end: 1 - u(a) } : { start: u(a), end: u(b) };
 }
 
+const targetKey = (target: Track['target']) => `${target.kind}:${target.id}`;
+
+/** The index of the first of `pauses` (sorted, disjoint, so their ends sorted too) that ends after `time`. */
+function firstEndingAfter(pauses: readonly Pause[], time: number): number {
+  let low = 0, high = pauses.length;
+  while (low < high) {
+    const middle = (low + high) >> 1;
+    if (pauses[middle]!.end - TOUCH <= time) low = middle + 1;
+    else high = middle;
+  }
+  return low;
+}
+
+/**
+ * Each target's squash pauses are found once, and each motion path clip looks up the few that
+ * overlap it: linear in clips (a ball with 2,000 bounces compiles as fast as 2,000 Scale clips).
+ */
 function addPauses(mine: readonly CurveSite[], all: readonly CurveSite[]): void {
+  const squashesByTarget = new Map<string, Clip[]>();
+  for (const site of mine) {
+    const key = targetKey(site.track.target);
+    const list = squashesByTarget.get(key);
+    if (list) list.push(site.clip);
+    else squashesByTarget.set(key, [site.clip]);
+  }
+  const pausesByTarget = new Map([...squashesByTarget].map(([key, clips]) => [key, pausesOf(clips)]));
   for (const site of all) {
     if (site.action !== 'motionPath') continue;
-    const squashes = mine.filter((s) => sameTarget(s.track.target, site.track.target)).map((s) => s.clip);
-    const local = pausesOf(squashes)
-      .map((pause) => {
-        const span = toLocal(site.clip, pause.start, pause.end);
-        if (!span) return null;
-        // In a Reverse clip the curve runs against scene time: into the pause is out of it.
-        const reverse = site.clip.direction === 'reverse';
-        return { ...span, speedIn: reverse ? pause.speedOut : pause.speedIn, speedOut: reverse ? pause.speedIn : pause.speedOut };
-      })
-      .filter((p): p is Pause => p !== null)
-      .sort((a, b) => a.start - b.start);
+    const pauses = pausesByTarget.get(targetKey(site.track.target));
+    if (!pauses?.length) continue;
+    const end = site.clip.start + site.clip.duration;
+    // In a Reverse clip the curve runs against scene time: into the pause is out of it.
+    const reverse = site.clip.direction === 'reverse';
+    const local: Pause[] = [];
+    for (let k = firstEndingAfter(pauses, site.clip.start); k < pauses.length && pauses[k]!.start < end; k++) {
+      const pause = pauses[k]!;
+      const span = toLocal(site.clip, pause.start, pause.end);
+      if (span) local.push({ ...span, speedIn: reverse ? pause.speedOut : pause.speedIn, speedOut: reverse ? pause.speedIn : pause.speedOut });
+    }
+    if (reverse) local.reverse();
     if (local.length) site.points = insertPauses(site.points, local);
   }
 }
