@@ -115,18 +115,22 @@ export const useUi = create<UiState>()((set, get) => ({
   },
   selectObject(id, additive = false) {
     if (id === null) set({ selectedObjectIds: [], selectedClipIds: [], selectedVertex: null, selectedTrackId: null, selectedGroupId: null });
-    else if (additive) set({ selectedObjectIds: toggled(get().selectedObjectIds, id), selectedGroupId: null });
-    else set({ selectedObjectIds: [id], selectedClipIds: [], selectedTrackId: null, selectedGroupId: null });
+    else if (additive) set({ selectedObjectIds: toggled(get().selectedObjectIds, id), selectedGroupId: null, selectedVertex: null });
+    else set({ selectedObjectIds: [id], selectedClipIds: [], selectedTrackId: null, selectedGroupId: null, selectedVertex: null });
   },
   selectGroup(selectedGroupId) {
     set({ selectedGroupId, selectedObjectIds: [], selectedClipIds: [], selectedVertex: null, selectedTrackId: null });
   },
   selectClips(ids, additive = false) {
-    if (!additive) set({ selectedClipIds: ids, selectedTrackId: null });
-    else set({ selectedClipIds: ids.reduce(toggledToFront, get().selectedClipIds), selectedTrackId: null });
+    // What was selected last is what Delete, Copy and Duplicate act on: a path vertex picked
+    // earlier is let go.
+    const vertex = ids.length ? { selectedVertex: null } : {};
+    if (!additive) set({ selectedClipIds: ids, selectedTrackId: null, ...vertex });
+    else set({ selectedClipIds: ids.reduce(toggledToFront, get().selectedClipIds), selectedTrackId: null, ...vertex });
   },
   activateClip(id) {
-    const { selectedClipIds } = get();
+    const { selectedClipIds, selectedVertex } = get();
+    if (selectedVertex && selectedClipIds.includes(id)) set({ selectedVertex: null });
     if (selectedClipIds[0] === id || !selectedClipIds.includes(id)) return;
     set({ selectedClipIds: [id, ...selectedClipIds.filter((x) => x !== id)] });
   },

@@ -147,6 +147,46 @@ test('a freeform path: click the line to add a vertex, Delete removes it, drag a
   expect(Math.abs(undone.y - before.y)).toBeLessThan(2);
 });
 
+test('Delete acts on what was selected last: a clip clicked after a vertex goes, and Undo names each step', async ({ page }) => {
+  await openApp(page);
+  await selectBallPathClip(page);
+  await inspector(page).getByRole('button', { name: 'Create path' }).click();
+  const shape = inspector(page).getByTestId('path-shape');
+  await setTime(page, 1);
+  const canvas = (await page.locator('.viewport canvas').boundingBox())!;
+  const line = await findPath(page);
+  await page.mouse.click(canvas.x + (line.minX + line.maxX) / 2, canvas.y + (line.leftY + line.rightY) / 2);
+  await expect(shape).toContainText('Freeform, 3 vertices');
+  await expect(inspector(page).getByText('Vertex 2 of 3')).toBeVisible();
+
+  // The clip clicked in the timeline after the vertex is what Delete removes.
+  const pathClips = page.getByRole('button', { name: /^Motion Path »/ });
+  const before = await pathClips.count();
+  await pathClips.first().click();
+  await page.keyboard.press('Delete');
+  await expect(pathClips).toHaveCount(before - 1);
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(page.getByText('Undo: delete clip')).toBeVisible();
+  await expect(pathClips).toHaveCount(before);
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(page.getByText('Undo: add path vertex')).toBeVisible();
+
+  // A click on the empty timeline below the tracks clears the selection: Delete then removes nothing.
+  await pathClips.first().click();
+  // Collapse the fish's rows, so there is room below the last track.
+  await page.getByRole('button', { name: 'Collapse Fish' }).click();
+  const body = (await page.locator('.tl-body').boundingBox())!;
+  const lastRow = (await page.locator('.tl-row').last().boundingBox())!;
+  expect(lastRow.y + lastRow.height + 12).toBeLessThan(body.y + body.height);
+  const shown = await pathClips.count();
+  await page.mouse.click(body.x + 400, lastRow.y + lastRow.height + 8);
+  await expect(page.getByRole('heading', { name: 'Motion Path — Ball' })).toHaveCount(0);
+  await page.keyboard.press('Delete');
+  await nextFrames(page, 2);
+  await expect(pathClips).toHaveCount(shown);
+  await expect(page.getByRole('complementary', { name: 'Objects' }).getByRole('button', { name: /^Ball/ })).toHaveCount(1);
+});
+
 test('Smoothness changes the line; editing a shape’s vertex makes it freeform and undo brings the shape back', async ({ page }) => {
   await openApp(page);
   await selectBallPathClip(page);

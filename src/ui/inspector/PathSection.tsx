@@ -32,7 +32,7 @@ function shapeFieldRange(shape: PathShape, key: string, max?: number): Range {
   return { min: range.min, max: Math.min(range.max, max ?? Infinity) };
 }
 
-const apply = (edit: (doc: SceneDoc) => SceneDoc) => useScene.getState().apply(edit);
+const apply = (edit: (doc: SceneDoc) => SceneDoc, label: string) => useScene.getState().apply(edit, label);
 
 function centroid(points: readonly Vec3[]): Vec3 {
   const sum: Vec3 = [0, 0, 0];
@@ -55,8 +55,8 @@ function ShapeFields({ path, shape }: { path: MotionPath; shape: PathShape }) {
           edit={(doc, value) => setShapeParams(doc, path.id, { [field.key]: value })}
         />
       ))}
-      <Vec3Field label="Path Position" value={shape.position} range={COORDINATES} onCommit={(position) => apply((doc) => setShapeParams(doc, path.id, { position }))} />
-      <Vec3Field label="Path Rotation" unit="°" value={shape.rotation} range={ANGLES} onCommit={(rotation) => apply((doc) => setShapeParams(doc, path.id, { rotation }))} />
+      <Vec3Field label="Path Position" value={shape.position} range={COORDINATES} onCommit={(position) => apply((doc) => setShapeParams(doc, path.id, { position }), 'change Path Position')} />
+      <Vec3Field label="Path Rotation" unit="°" value={shape.rotation} range={ANGLES} onCommit={(rotation) => apply((doc) => setShapeParams(doc, path.id, { rotation }), 'change Path Rotation')} />
     </>
   );
 }
@@ -71,13 +71,13 @@ function VertexFields({ path }: { path: MotionPath }) {
         label={`Vertex ${index + 1} of ${path.points.length}`}
         value={path.points[index]!}
         range={COORDINATES}
-        onCommit={(point) => apply((doc) => moveVertex(doc, path.id, index, point))}
+        onCommit={(point) => apply((doc) => moveVertex(doc, path.id, index, point), 'move path vertex')}
       />
       <button
         type="button"
         disabled={path.points.length <= 2}
         onClick={() => {
-          apply((doc) => deleteVertex(doc, path.id, index));
+          apply((doc) => deleteVertex(doc, path.id, index), 'delete path vertex');
           useUi.getState().selectVertex(null);
         }}
       >
@@ -94,7 +94,7 @@ export function PathSection({ clip, paths }: { clip: Clip; paths: readonly Motio
   return (
     <Section title="Motion path">
       <SelectField<PathKind> label="New Path Shape" value={kind} options={KIND_OPTIONS} onChange={setKind} />
-      <button type="button" onClick={() => apply((doc) => createPathForClip(doc, clip.id, kind))}>
+      <button type="button" onClick={() => apply((doc) => createPathForClip(doc, clip.id, kind), 'create path')}>
         Create path
       </button>
       {path && (
@@ -111,12 +111,12 @@ export function PathSection({ clip, paths }: { clip: Clip; paths: readonly Motio
               range={COORDINATES}
               onCommit={(next) => {
                 const at = centroid(path.points);
-                apply((doc) => translatePath(doc, path.id, [next[0] - at[0], next[1] - at[1], next[2] - at[2]]));
+                apply((doc) => translatePath(doc, path.id, [next[0] - at[0], next[1] - at[1], next[2] - at[2]]), 'move path');
               }}
             />
           )}
           <SliderField label="Smoothness" value={path.smoothness} range={SMOOTHNESS} step={0.05} edit={(doc, smoothness) => setPathProps(doc, path.id, { smoothness })} />
-          <CheckboxField label="Closed" checked={path.closed} onChange={(closed) => apply((doc) => setPathProps(doc, path.id, { closed }))} />
+          <CheckboxField label="Closed" checked={path.closed} onChange={(closed) => apply((doc) => setPathProps(doc, path.id, { closed }), 'change Closed')} />
           <SelectField<WorkingPlane> label="Working Plane" value={workingPlane} options={PLANE_OPTIONS} onChange={(plane) => useUi.getState().setWorkingPlane(plane)} />
           <VertexFields path={path} />
           <p className="hint">

@@ -103,7 +103,7 @@ export function StylizationSection({ track, cluster, clips, paths }: Props) {
           label="Action"
           value={cluster.action}
           options={effect.actions.map((type) => ({ value: type, label: actionModule(type as ActionType).label }))}
-          onChange={(type) => useScene.getState().apply((doc) => setTrackAction(doc, track.id, type as ActionType))}
+          onChange={(type) => useScene.getState().apply((doc) => setTrackAction(doc, track.id, type as ActionType), 'change Action')}
         />
       )}
       {clipFields(stylization, cluster.action)

@@ -79,11 +79,14 @@ export function Timeline() {
 
   const onPointerDown = (event: PointerEvent<HTMLDivElement>) => {
     const target = event.target as HTMLElement;
-    if (event.button !== 0 || !target.closest('[data-lane]') || target.closest('[data-clip-id]')) return;
+    // A lane, or the empty space below and after the tracks: a click there clears the selection.
+    const empty = target === event.currentTarget || target.classList.contains('tl-content') || target.classList.contains('after-end');
+    if (event.button !== 0 || !(empty || target.closest('[data-lane]')) || target.closest('[data-clip-id]')) return;
     event.currentTarget.setPointerCapture(event.pointerId);
     const base = event.shiftKey ? useUi.getState().selectedClipIds : [];
     setMarquee({ x0: event.clientX, y0: event.clientY, x1: event.clientX, y1: event.clientY, additive: event.shiftKey, base });
     if (!event.shiftKey) useUi.getState().selectClips([]);
+    if (empty) useUi.getState().selectVertex(null);
   };
   const onPointerMove = (event: PointerEvent<HTMLDivElement>) => {
     if (!marquee || !body.current) return;

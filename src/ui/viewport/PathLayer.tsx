@@ -59,14 +59,14 @@ interface DragContext {
  * A drag on the working plane through `anchor`: previews `edit(doc, delta)` as a gesture (one undo
  * step on release). A press that does not travel is a click, and runs `onClick` instead.
  */
-function dragOnPlane(native: PointerEvent, context: DragContext, anchor: Vec3, edit: (doc: SceneDoc, delta: Vec3) => SceneDoc, onClick?: () => void): void {
+function dragOnPlane(native: PointerEvent, context: DragContext, anchor: Vec3, label: string, edit: (doc: SceneDoc, delta: Vec3) => SceneDoc, onClick?: () => void): void {
   const plane = useUi.getState().workingPlane;
   const { camera, element } = context;
   const start = pointerOnPlane(native.clientX, native.clientY, element, camera, plane, anchor) ?? anchor;
   const orbit = orbitControls.current;
   if (orbit) orbit.enabled = false;
   const store = useScene.getState();
-  store.beginGesture();
+  store.beginGesture(label);
   let moved = false;
   const onMove = (event: PointerEvent) => {
     if (!moved && Math.hypot(event.clientX - native.clientX, event.clientY - native.clientY) < CLICK_SLOP_PX) return;
@@ -147,7 +147,7 @@ function PathView({ path, highlighted, selectedIndex, context }: { path: MotionP
     const index = event.index;
     const anchor = path.points[index]!;
     useUi.getState().selectVertex({ pathId: path.id, index });
-    dragOnPlane(event.nativeEvent, context, anchor, (doc, d) => moveVertex(doc, path.id, index, [anchor[0] + d[0], anchor[1] + d[1], anchor[2] + d[2]]));
+    dragOnPlane(event.nativeEvent, context, anchor, 'move path vertex', (doc, d) => moveVertex(doc, path.id, index, [anchor[0] + d[0], anchor[1] + d[1], anchor[2] + d[2]]));
   };
   const onLineDown = (event: ThreeEvent<PointerEvent>) => {
     if (event.nativeEvent.button !== 0 || event.nativeEvent.shiftKey) return;
@@ -156,9 +156,9 @@ function PathView({ path, highlighted, selectedIndex, context }: { path: MotionP
     event.stopPropagation();
     const point: Vec3 = [event.point.x, event.point.y, event.point.z];
     const { segment } = nearestSegment(baked, event.point);
-    dragOnPlane(event.nativeEvent, context, point, (doc, d) => translatePath(doc, path.id, d), () => {
+    dragOnPlane(event.nativeEvent, context, point, 'move path', (doc, d) => translatePath(doc, path.id, d), () => {
       // A click on the line adds a vertex there.
-      useScene.getState().apply((doc) => insertVertex(doc, path.id, segment + 1, point));
+      useScene.getState().apply((doc) => insertVertex(doc, path.id, segment + 1, point), 'add path vertex');
       useUi.getState().selectVertex({ pathId: path.id, index: segment + 1 });
     });
   };
@@ -239,7 +239,7 @@ export function PathLayer() {
       event.preventDefault();
       swallowClick = true;
       const index = where.after + 1;
-      useScene.getState().apply((d) => insertVertex(d, where.pathId, index, at));
+      useScene.getState().apply((d) => insertVertex(d, where.pathId, index, at), 'add path vertex');
       useUi.getState().selectVertex({ pathId: where.pathId, index });
     };
     const onClick = (event: MouseEvent) => {
@@ -260,7 +260,7 @@ export function PathLayer() {
       event.stopImmediatePropagation();
       const store = useScene.getState();
       const before = store.doc;
-      store.apply((doc) => deleteVertex(doc, selectedVertex.pathId, selectedVertex.index));
+      store.apply((doc) => deleteVertex(doc, selectedVertex.pathId, selectedVertex.index), 'delete path vertex');
       if (useScene.getState().doc === before) useUi.getState().setStatus('A path keeps at least two vertices');
       else useUi.getState().selectVertex(null);
     };
