@@ -4,13 +4,20 @@ import { defineConfig } from '@playwright/test';
 const PORT = Number(process.env.SWAY_E2E_PORT ?? 4319);
 // Which build to serve (two people testing at once can build to separate folders).
 const DIST = process.env.SWAY_DIST ?? 'dist';
+const PAGE_SPECS = ['keep-work.spec.ts', 'model-edges.spec.ts', 'panel-boundary.spec.ts'];
 
 export default defineConfig({
   testDir: 'tests/e2e',
   timeout: 60_000,
   expect: { timeout: 10_000 },
-  fullyParallel: false,
-  workers: 1,
+  // Two workers for the specs that read no canvas (storage, the harness pages, refused files),
+  // then the specs that measure drawn pixels or answer times, alone on one worker: on a two-core
+  // machine SwiftShader's frames are too slow to share.
+  workers: 2,
+  projects: [
+    { name: 'pages', testMatch: PAGE_SPECS, fullyParallel: true },
+    { name: 'canvas', testIgnore: PAGE_SPECS, workers: 1, dependencies: ['pages'] },
+  ],
   retries: 0,
   reporter: process.env.CI ? [['list']] : [['list']],
   use: {

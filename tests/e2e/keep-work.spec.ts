@@ -218,6 +218,7 @@ test('Recent scenes: rename, duplicate and delete an entry, and undo the delete'
 test('two tabs: “Edit it here instead” loads the newest save and never writes the stale copy over it', async ({ page: a, context }) => {
   await openPlain(a);
   await openFile(a, 'shared.sway.json', ballOnly('Shared'));
+  await expect(sceneName(a)).toHaveValue('Shared');
   await rename(a, 'A1');
   await expect.poll(() => storedNames(a)).toEqual(['A1']);
 
