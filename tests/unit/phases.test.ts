@@ -151,5 +151,6 @@ describe('lattice writes', () => {
         });
       }
     }
-  });
+    // Hundreds of evaluations of two stress scenes: about 2 s alone, more on a busy machine.
+  }, 30_000);
 });
