@@ -1,9 +1,7 @@
 // paper §4.1: a motion path is a 3D spline through the user's vertices whose Smoothness controls
 // the curvature between two vertices (0 makes straight segments). The spline is three's
-// centripetal CatmullRomCurve3 (no overshoot on unevenly spaced vertices); each segment is the
-// Hermite cubic whose end tangents are Smoothness × the spline's, so 1 is the spline, 0 the chord,
-// and anything between passes smoothly through every vertex (the tangents at a vertex keep the
-// spline's direction), rounder as it grows.
+// centripetal CatmullRomCurve3 (no overshoot on unevenly spaced vertices); Smoothness blends each
+// segment between its chord (0) and the spline (1), so 0 is exactly straight.
 //
 // A path is baked once per path object into samples: every segment sampled on its own (so every
 // vertex is a sample, reached exactly), as densely as its length asks within a memory bound, with
@@ -53,30 +51,17 @@ export interface BakedPath {
 
 const EPSILON = 1e-4;
 
-/** The curve a path draws: per segment, a Hermite cubic with Smoothness × the centripetal Catmull-Rom's end tangents. */
+/** The curve a path draws: three's centripetal Catmull-Rom, blended towards each chord by Smoothness. */
 export class PathCurve {
+  readonly spline: CatmullRomCurve3;
   readonly vertices: Vector3[];
   readonly segments: number;
   readonly smoothness: number;
-  /** Each segment's tangents (d point / d s) at its start and its end, already times Smoothness. */
-  private readonly startTangents: Vector3[];
-  private readonly endTangents: Vector3[];
   constructor(path: Pick<MotionPath, 'points' | 'closed' | 'smoothness'>) {
     this.vertices = path.points.map(([x, y, z]) => new Vector3(x, y, z));
+    this.spline = new CatmullRomCurve3(this.vertices, path.closed, 'centripetal');
     this.segments = path.closed ? this.vertices.length : this.vertices.length - 1;
     this.smoothness = path.smoothness;
-    const spline = new CatmullRomCurve3(this.vertices, path.closed, 'centripetal');
-    this.startTangents = [];
-    this.endTangents = [];
-    const p = [new Vector3(), new Vector3(), new Vector3(), new Vector3()];
-    for (let i = 0; i < this.segments; i++) {
-      // A Catmull-Rom segment is a cubic in s: four points of it give its end derivatives exactly.
-      for (let q = 0; q < 4; q++) spline.getPoint(Math.min(1, (i + q / 3) / this.segments), p[q]!);
-      const [p0, p1, p2, p3] = p as [Vector3, Vector3, Vector3, Vector3];
-      const k = this.smoothness / 2;
-      this.startTangents.push(new Vector3().addScaledVector(p0, -11 * k).addScaledVector(p1, 18 * k).addScaledVector(p2, -9 * k).addScaledVector(p3, 2 * k));
-      this.endTangents.push(new Vector3().addScaledVector(p3, 11 * k).addScaledVector(p2, -18 * k).addScaledVector(p1, 9 * k).addScaledVector(p0, -2 * k));
-    }
   }
 
   /** The point at `s` ∈ [0, 1] of segment `i`. */
@@ -85,28 +70,10 @@ export class PathCurve {
     const a = this.vertices[i % n]!, b = this.vertices[(i + 1) % n]!;
     if (s <= 0) return out.copy(a);
     if (s >= 1) return out.copy(b);
-    if (this.smoothness === 0) return out.copy(a).lerp(b, s);
-    const s2 = s * s, s3 = s2 * s;
-    return out
-      .copy(a)
-      .multiplyScalar(2 * s3 - 3 * s2 + 1)
-      .addScaledVector(b, 3 * s2 - 2 * s3)
-      .addScaledVector(this.startTangents[i]!, s3 - 2 * s2 + s)
-      .addScaledVector(this.endTangents[i]!, s3 - s2);
-  }
-
-  /** d point / d s at `s` ∈ [0, 1] of segment `i` (the chord, at Smoothness 0). */
-  derivative(i: number, s: number, out: Vector3): Vector3 {
-    const n = this.vertices.length;
-    const a = this.vertices[i % n]!, b = this.vertices[(i + 1) % n]!;
-    if (this.smoothness === 0) return out.copy(b).sub(a);
-    const s2 = s * s;
-    return out
-      .copy(b)
-      .sub(a)
-      .multiplyScalar(6 * s - 6 * s2)
-      .addScaledVector(this.startTangents[i]!, 3 * s2 - 4 * s + 1)
-      .addScaledVector(this.endTangents[i]!, 3 * s2 - 2 * s);
+    const k = this.smoothness;
+    if (k === 0) return out.copy(a).lerp(b, s);
+    this.spline.getPoint((i + s) / this.segments, out);
+    return out.multiplyScalar(k).addScaledVector(a, (1 - k) * (1 - s)).addScaledVector(b, (1 - k) * s);
   }
 }
 
@@ -114,12 +81,8 @@ const scratchA = new Vector3();
 const scratchB = new Vector3();
 
 function segmentTangent(curve: PathCurve, i: number, s: number, out: Vector3): Vector3 {
-  curve.derivative(i, s, out);
-  if (out.lengthSq() < 1e-20) {
-    // A cusp of the cubic (its derivative vanishes at a point): the direction it moves in around it.
-    const s0 = Math.max(0, s - EPSILON), s1 = Math.min(1, s + EPSILON);
-    curve.point(i, s1, out).sub(curve.point(i, s0, scratchA));
-  }
+  const s0 = Math.max(0, s - EPSILON), s1 = Math.min(1, s + EPSILON);
+  curve.point(i, s1, out).sub(curve.point(i, s0, scratchA));
   if (out.lengthSq() < 1e-20) {
     // A segment of zero length (two vertices at one place): its chord, or nothing.
     const n = curve.vertices.length;

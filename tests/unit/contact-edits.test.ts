@@ -42,9 +42,7 @@ describe('adding a squash at a contact', () => {
     const at = (t: number) => evaluate(result.doc, t)[ball]!.position.clone();
     const start = at(squash.start + 0.01), middle = at(squash.start + squash.duration / 2), end = at(squash.start + squash.duration - 0.01);
     expect(start.distanceTo(end)).toBeLessThan(1e-6);
-    // Held where the ball touches: the marker's point is where the contact begins, and a smooth
-    // path stays on the floor for a few centimetres.
-    expect(Math.abs(middle.x - marker.point[0])).toBeLessThan(0.08);
+    expect(middle.x).toBeCloseTo(marker.point[0], 1);
     expect(middle.y).toBeCloseTo(0.5, 1);
     expect(compiledSceneOf(result.doc).curves.size).toBeGreaterThan(0);
     // And the ball still touches the floor there.
