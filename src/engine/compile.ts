@@ -96,6 +96,7 @@ export function compileScene(doc: SceneDoc): CompiledScene {
     const source = paths.get(id);
     return source ? bakedPathOf(source) : null;
   };
+  const pathOf = (id: unknown) => (typeof id === 'string' ? path(id) : null);
 
   const objects = doc.objects.map((o) => ({
     box: objectBox(o),
@@ -121,7 +122,7 @@ export function compileScene(doc: SceneDoc): CompiledScene {
       track,
       action: cluster.action,
       clip,
-      points: sortedPoints(cluster.custom ? cluster.curve : effect.curve({ points: cluster.curve, clip, siblings, index })),
+      points: sortedPoints(cluster.custom ? cluster.curve : effect.curve({ points: cluster.curve, clip, siblings, index, pathOf })),
     }));
     live.push({ track, cluster, targets, sites });
   }

@@ -141,6 +141,7 @@ export function curveSlope(curve: PackedCurve, t: number): number {
 export function easingTangents(easing: Easing): { start: number; end: number } {
   switch (easing.mode) {
     case 'slowInSlowOut':
+    case 'physical':
       return { start: 0, end: 0 };
     case 'slowIn':
       return { start: 0, end: easing.endSpeed };

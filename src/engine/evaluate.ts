@@ -5,7 +5,7 @@
 //
 // Phases (registry/types.ts): position (motion paths) and orientation (rotate) write each
 // object's motion context; then the lattice writers, which may read it.
-import { compileScene, type CompiledClip, type CompiledScene, type Pose } from './compile';
+import { bakedPathOf, compileScene, type CompiledClip, type CompiledScene, type Pose } from './compile';
 import { sampleCurveIn } from './curve';
 import type { TrackSample } from './registry/types';
 import { sampleSchedule, TIMING_STRIDE } from './schedule';
@@ -33,7 +33,11 @@ export function clipCurve(doc: SceneDoc, track: Track, clip: Clip): readonly Cur
   const cluster = trackCluster(doc, track);
   if (cluster.custom) return cluster.curve;
   const siblings = [...track.clips].sort((a, b) => a.start - b.start);
-  return effectModule(track.stylization).curve({ points: cluster.curve, clip, siblings, index: siblings.indexOf(clip) });
+  const pathOf = (id: unknown) => {
+    const path = doc.paths.find((p) => p.id === id);
+    return path ? bakedPathOf(path) : null;
+  };
+  return effectModule(track.stylization).curve({ points: cluster.curve, clip, siblings, index: siblings.indexOf(clip), pathOf });
 }
 
 /** Prepares a clip the first time it acts, into its slots (one per target). */

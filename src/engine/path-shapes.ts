@@ -1,8 +1,8 @@
 // paper §4.1 "Motion path": a freeform shape and 8 parametric shapes (star, circle, polygon, arc,
-// ellipse, rectangle, helix, line) with adjustable parameters. A shape is data in the document; its
+// ellipse, rectangle, helix, line) with adjustable parameters, and Sway's own ninth, the bounce. A shape is data in the document; its
 // parameters generate the path's vertices (io/restore regenerates them, so stored vertices of a
 // shape are never trusted). Shapes lie in the ground (XZ) plane around their position, the helix
-// rising along +Y and the line along X, then turn by their rotation (degrees, XYZ like objects).
+// rising along +Y, the line and the bounce along X), then turn by their rotation (degrees, XYZ like objects).
 import { Euler, Vector3 } from 'three';
 import { z } from 'zod';
 import { MAX_COORDINATE, rangedVec3, vec3, type Vec3 } from './schema-parts';
@@ -26,10 +26,20 @@ export const shapeSchema = z.discriminatedUnion('kind', [
   z.object({ kind: z.literal('rectangle'), ...placement, width: size(3), depth: size(2) }),
   z.object({ kind: z.literal('helix'), ...placement, radius: size(1), height: size(3), turns: z.number().min(0.1).max(50).default(3) }),
   z.object({ kind: z.literal('line'), ...placement, length: size(3) }),
+  z.object({
+    kind: z.literal('bounce'),
+    ...placement,
+    bounces: count(1, 50, 3),
+    /** The first hop's height. */
+    height: size(1.5),
+    /** The share of its height each hop keeps from the one before (a coefficient of restitution squared). */
+    keep: z.number().min(0.05).max(1).default(0.5),
+    length: size(4),
+  }),
 ]);
 export type PathShape = z.infer<typeof shapeSchema>;
 export type ShapeKind = PathShape['kind'];
-export const SHAPE_KINDS = ['star', 'circle', 'polygon', 'arc', 'ellipse', 'rectangle', 'helix', 'line'] as const satisfies readonly ShapeKind[];
+export const SHAPE_KINDS = ['bounce', 'star', 'circle', 'polygon', 'arc', 'ellipse', 'rectangle', 'helix', 'line'] as const satisfies readonly ShapeKind[];
 
 /** An inspector field of a shape parameter; its range comes from the shape's schema. */
 export interface ShapeField {
@@ -56,6 +66,10 @@ export const SHAPES: Readonly<Record<ShapeKind, { label: string; closed: boolean
     { key: 'radius', label: 'Radius', max: 20, step: 0.05 }, { key: 'height', label: 'Height', max: 40, step: 0.05 }, { key: 'turns', label: 'Turns', max: 20, step: 0.1 },
   ] },
   line: { label: 'Line', closed: false, smoothness: 0, fields: [{ key: 'length', label: 'Length', max: 40, step: 0.05 }] },
+  bounce: { label: 'Bounce', closed: false, smoothness: 1, fields: [
+    { key: 'bounces', label: 'Bounces', max: 20, step: 1 }, { key: 'height', label: 'Height', max: 20, step: 0.05 },
+    { key: 'keep', label: 'Height Kept', step: 0.05 }, { key: 'length', label: 'Length', max: 40, step: 0.05 },
+  ] },
 };
 
 /** Vertices of a round shape (circle, ellipse): enough that a smooth path through them is round. */
@@ -102,7 +116,38 @@ export function localShapePoints(shape: PathShape): Vec3[] {
     }
     case 'line':
       return [[-shape.length / 2, 0, 0], [shape.length / 2, 0, 0]];
+    case 'bounce':
+      return bouncePoints(shape);
   }
+}
+
+export type BounceShape = Extract<PathShape, { kind: 'bounce' }>;
+
+/** The height of each hop of a bounce: the first, then each keeping its share of the one before. */
+export function hopHeights(shape: BounceShape): number[] {
+  return Array.from({ length: shape.bounces }, (_, i) => shape.height * shape.keep ** i);
+}
+
+/**
+ * A bounce from where it stands along +X: a contact, each hop's top, the next contact. A thrown
+ * ball's horizontal speed is constant and a hop of height h lasts 2√(2h/g), so each hop is as
+ * wide as √h is of the sum; its top is halfway. The contacts are the path's corners.
+ */
+function bouncePoints(shape: BounceShape): Vec3[] {
+  const heights = hopHeights(shape);
+  const total = heights.reduce((sum, h) => sum + Math.sqrt(h), 0);
+  const points: Vec3[] = [[0, 0, 0]];
+  let x = 0;
+  for (const h of heights) {
+    const width = (shape.length * Math.sqrt(h)) / total;
+    points.push([x + width / 2, h, 0], [(x += width), 0, 0]);
+  }
+  return points;
+}
+
+/** The vertices of a shape that are corners (a bounce's contacts); none for the others. */
+export function shapeCorners(shape: PathShape): number[] {
+  return shape.kind === 'bounce' ? Array.from({ length: shape.bounces + 1 }, (_, i) => 2 * i) : [];
 }
 
 const clampCoordinate = (v: number) => Math.min(MAX_COORDINATE, Math.max(-MAX_COORDINATE, v));

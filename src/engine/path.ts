@@ -1,7 +1,11 @@
 // paper §4.1: a motion path is a 3D spline through the user's vertices whose Smoothness controls
 // the curvature between two vertices (0 makes straight segments). The spline is three's
-// centripetal CatmullRomCurve3 (no overshoot on unevenly spaced vertices); Smoothness blends each
-// segment between its chord (0) and the spline (1), so 0 is exactly straight.
+// centripetal CatmullRomCurve3 (no overshoot on unevenly spaced vertices); each segment is the
+// Hermite cubic whose end tangents are Smoothness × the spline's, so 1 is the spline, 0 the chord,
+// and anything between passes smoothly through every vertex (the tangents at a vertex keep the
+// spline's direction), rounder as it grows. A corner vertex (a bounce's contact) is sharp: each
+// side of it takes the tangent that makes its segment the parabola through the segment's ends
+// with the other end's tangent (2 · chord − that tangent), the chord when both ends are corners.
 //
 // A path is baked once per path object into samples: every segment sampled on its own (so every
 // vertex is a sample, reached exactly), as densely as its length asks within a memory bound, with
@@ -45,23 +49,56 @@ export interface BakedPath {
   stepScale: number;
   /** Sample index of each vertex (its first, for a vertex between two segments). */
   vertexSamples: Int32Array;
+  /** The corner vertices (sharp at any Smoothness), ascending. */
+  corners: Int32Array;
   length: number;
   closed: boolean;
 }
 
 const EPSILON = 1e-4;
 
-/** The curve a path draws: three's centripetal Catmull-Rom, blended towards each chord by Smoothness. */
+/** The curve a path draws: per segment, a Hermite cubic with Smoothness × the centripetal Catmull-Rom's end tangents. */
 export class PathCurve {
-  readonly spline: CatmullRomCurve3;
   readonly vertices: Vector3[];
   readonly segments: number;
   readonly smoothness: number;
-  constructor(path: Pick<MotionPath, 'points' | 'closed' | 'smoothness'>) {
+  /** Each segment's tangents (d point / d s) at its start and its end, already times Smoothness. */
+  private readonly startTangents: Vector3[];
+  private readonly endTangents: Vector3[];
+  constructor(path: Pick<MotionPath, 'points' | 'closed' | 'smoothness' | 'corners'>) {
     this.vertices = path.points.map(([x, y, z]) => new Vector3(x, y, z));
-    this.spline = new CatmullRomCurve3(this.vertices, path.closed, 'centripetal');
     this.segments = path.closed ? this.vertices.length : this.vertices.length - 1;
     this.smoothness = path.smoothness;
+    const spline = new CatmullRomCurve3(this.vertices, path.closed, 'centripetal');
+    this.startTangents = [];
+    this.endTangents = [];
+    const p = [new Vector3(), new Vector3(), new Vector3(), new Vector3()];
+    for (let i = 0; i < this.segments; i++) {
+      // A Catmull-Rom segment is a cubic in s: four points of it give its end derivatives exactly.
+      for (let q = 0; q < 4; q++) spline.getPoint(Math.min(1, (i + q / 3) / this.segments), p[q]!);
+      const [p0, p1, p2, p3] = p as [Vector3, Vector3, Vector3, Vector3];
+      const k = this.smoothness / 2;
+      this.startTangents.push(new Vector3().addScaledVector(p0, -11 * k).addScaledVector(p1, 18 * k).addScaledVector(p2, -9 * k).addScaledVector(p3, 2 * k));
+      this.endTangents.push(new Vector3().addScaledVector(p3, 11 * k).addScaledVector(p2, -18 * k).addScaledVector(p1, 9 * k).addScaledVector(p0, -2 * k));
+    }
+    if (path.corners?.length) this.sharpenCorners(new Set(path.corners));
+  }
+
+  /** Gives each side of a corner vertex its parabola's tangent (see the top of this file). */
+  private sharpenCorners(corners: ReadonlySet<number>): void {
+    const n = this.vertices.length, k = this.smoothness;
+    const chord = new Vector3();
+    for (let i = 0; i < this.segments; i++) {
+      const startSharp = corners.has(i), endSharp = corners.has((i + 1) % n);
+      if (!startSharp && !endSharp) continue;
+      chord.subVectors(this.vertices[(i + 1) % n]!, this.vertices[i]!).multiplyScalar(k);
+      const start = this.startTangents[i]!, end = this.endTangents[i]!;
+      if (startSharp && endSharp) {
+        start.copy(chord);
+        end.copy(chord);
+      } else if (startSharp) start.copy(chord).multiplyScalar(2).sub(end);
+      else end.copy(chord).multiplyScalar(2).sub(start);
+    }
   }
 
   /** The point at `s` ∈ [0, 1] of segment `i`. */
@@ -70,10 +107,28 @@ export class PathCurve {
     const a = this.vertices[i % n]!, b = this.vertices[(i + 1) % n]!;
     if (s <= 0) return out.copy(a);
     if (s >= 1) return out.copy(b);
-    const k = this.smoothness;
-    if (k === 0) return out.copy(a).lerp(b, s);
-    this.spline.getPoint((i + s) / this.segments, out);
-    return out.multiplyScalar(k).addScaledVector(a, (1 - k) * (1 - s)).addScaledVector(b, (1 - k) * s);
+    if (this.smoothness === 0) return out.copy(a).lerp(b, s);
+    const s2 = s * s, s3 = s2 * s;
+    return out
+      .copy(a)
+      .multiplyScalar(2 * s3 - 3 * s2 + 1)
+      .addScaledVector(b, 3 * s2 - 2 * s3)
+      .addScaledVector(this.startTangents[i]!, s3 - 2 * s2 + s)
+      .addScaledVector(this.endTangents[i]!, s3 - s2);
+  }
+
+  /** d point / d s at `s` ∈ [0, 1] of segment `i` (the chord, at Smoothness 0). */
+  derivative(i: number, s: number, out: Vector3): Vector3 {
+    const n = this.vertices.length;
+    const a = this.vertices[i % n]!, b = this.vertices[(i + 1) % n]!;
+    if (this.smoothness === 0) return out.copy(b).sub(a);
+    const s2 = s * s;
+    return out
+      .copy(b)
+      .sub(a)
+      .multiplyScalar(6 * s - 6 * s2)
+      .addScaledVector(this.startTangents[i]!, 3 * s2 - 4 * s + 1)
+      .addScaledVector(this.endTangents[i]!, 3 * s2 - 2 * s);
   }
 }
 
@@ -81,8 +136,12 @@ const scratchA = new Vector3();
 const scratchB = new Vector3();
 
 function segmentTangent(curve: PathCurve, i: number, s: number, out: Vector3): Vector3 {
-  const s0 = Math.max(0, s - EPSILON), s1 = Math.min(1, s + EPSILON);
-  curve.point(i, s1, out).sub(curve.point(i, s0, scratchA));
+  curve.derivative(i, s, out);
+  if (out.lengthSq() < 1e-20) {
+    // A cusp of the cubic (its derivative vanishes at a point): the direction it moves in around it.
+    const s0 = Math.max(0, s - EPSILON), s1 = Math.min(1, s + EPSILON);
+    curve.point(i, s1, out).sub(curve.point(i, s0, scratchA));
+  }
   if (out.lengthSq() < 1e-20) {
     // A segment of zero length (two vertices at one place): its chord, or nothing.
     const n = curve.vertices.length;
@@ -146,7 +205,7 @@ export function bakePath(path: MotionPath): BakedPath {
   if (!path.closed) vertexSamples[path.points.length - 1] = count - 1;
   fillZeroTangents(tangents, count);
   transportFrames(points, tangents, normals, distances, count, path.closed);
-  return { count, points, tangents, frames: frameQuaternions(tangents, normals, count), distances, steps: distanceSteps(distances, distance), stepScale: distance > 0 ? count / distance : 0, vertexSamples, length: distance, closed: path.closed };
+  return { count, points, tangents, frames: frameQuaternions(tangents, normals, count), distances, steps: distanceSteps(distances, distance), stepScale: distance > 0 ? count / distance : 0, vertexSamples, corners: Int32Array.from(new Set(path.corners ?? [])).filter((c) => c < path.points.length).sort(), length: distance, closed: path.closed };
 }
 
 /** BakedPath.steps: for each of `distances.length` equal steps of `length`, the last sample at or before its start. */

@@ -38,7 +38,8 @@ const finite = z.number();
 const name = z.string().max(LIMITS.nameLength);
 const color = z.string().regex(/^#[0-9a-fA-F]{6}$/, 'expected a colour like "#ff8800"');
 
-export const EASINGS = ['slowInSlowOut', 'slowIn', 'slowOut', 'none'] as const;
+/** `physical`: a motion path's hops timed by gravity (physical-timing.ts); on other clips, as slowInSlowOut. */
+export const EASINGS = ['slowInSlowOut', 'slowIn', 'slowOut', 'none', 'physical'] as const;
 export const DIRECTIONS = ['forward', 'reverse'] as const;
 export type EasingMode = (typeof EASINGS)[number];
 
@@ -126,10 +127,19 @@ export const pathSchema = z.object({
   smoothness: z.number().min(0).max(1).default(0.5),
   closed: z.boolean().default(false),
   /**
+   * Indices of the vertices that are corners (sharp whatever the Smoothness: a bounce's contacts);
+   * the others are smooth. Absent or empty: every vertex is smooth.
+   */
+  corners: z.array(z.number().int().min(0).max(LIMITS.pathPoints - 1)).max(LIMITS.pathPoints).optional(),
+  /**
    * paper §4.1: a parametric shape whose parameters generate `points` (io/restore regenerates
    * them); absent for a freeform path. Version-1 documents without it read as freeform.
    */
   shape: shapeSchema.optional(),
+}).superRefine((path, context) => {
+  path.corners?.forEach((corner, i) => {
+    if (corner >= path.points.length) context.addIssue({ code: 'custom', path: ['corners', i], message: `expected a vertex index below ${path.points.length} (the path has ${path.points.length} vertices)`, input: corner });
+  });
 });
 export type MotionPath = z.infer<typeof pathSchema>;
 

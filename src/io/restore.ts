@@ -8,7 +8,7 @@
 // scene loads.
 import { z } from 'zod';
 import { resolveTrackCluster } from '../engine/cluster';
-import { shapePoints } from '../engine/path-shapes';
+import { shapeCorners, shapePoints } from '../engine/path-shapes';
 import { clipParamsSchema, isStylization, STYLIZATIONS } from '../engine/registry';
 import {
   clipSchema,
@@ -147,9 +147,15 @@ function parseUnsafe(input: unknown): ParseResult {
   );
   const objects = restoreList(objectSchema, objectInputs, 'objects', 'object', report);
   const groups = restoreList(groupSchema, lists.groups, 'groups', 'group', report);
-  const paths = restoreList(pathSchema, lists.paths, 'paths', 'path', report);
-  // A parametric shape's vertices are its parameters' to make, whatever the file says.
-  for (const entry of paths) if (entry.item.shape) entry.item.points = shapePoints(entry.item.shape);
+  const paths = restoreList(pathSchema, lists.paths.map((raw, index) => withCornersInRange(raw, index, report)), 'paths', 'path', report);
+  // A parametric shape's vertices (and corners) are its parameters' to make, whatever the file says.
+  for (const entry of paths) {
+    if (!entry.item.shape) continue;
+    entry.item.points = shapePoints(entry.item.shape);
+    const corners = shapeCorners(entry.item.shape);
+    if (corners.length) entry.item.corners = corners;
+    else delete entry.item.corners;
+  }
   const graphs = restoreList(graphShellSchema, lists.graphs, 'graphs', 'graph', report).map((e) => ({ ...e, item: restoreGraphNodes(e.item, e.index, (m) => report.warn(m)) }));
   for (const [list, label] of [[objects, 'objects'], [groups, 'groups'], [paths, 'paths'], [graphs, 'graphs']] as const) {
     for (const entry of list as readonly Entry<{ name: string }>[]) entry.item.name = safeName(entry.item.name, `${label}[${entry.index}].name`, report);
@@ -178,6 +184,16 @@ function parseUnsafe(input: unknown): ParseResult {
   return { ok: true, doc, warnings: report.finish(), repairs: report.count };
 }
 
+/** A path whose corner list names vertices it does not have keeps the path, without those corners. */
+function withCornersInRange(raw: unknown, index: number, report: Report): unknown {
+  if (!isRecord(raw) || !Array.isArray(raw.corners) || !Array.isArray(raw.points)) return raw;
+  const count = raw.points.length;
+  const kept = raw.corners.filter((c) => Number.isInteger(c) && c >= 0 && c < count);
+  if (kept.length === raw.corners.length) return raw;
+  const dropped = raw.corners.length - kept.length;
+  report.warn(`paths[${index}].corners: ${dropped} ${dropped === 1 ? 'entry is not a vertex' : 'entries are not vertices'} of the path's ${count}; removed`);
+  return { ...raw, corners: kept };
+}
 
 /**
  * Control characters and bidirectional overrides can disguise a name (U+202E turns "gnp.exe" into

@@ -1,8 +1,8 @@
 // Motion path edits (paper §4.1): pure (doc, args) → doc, returning the same document when nothing
 // changes or the edit is refused. Editing a vertex of a parametric shape makes the path freeform
 // (its vertices as they are); undo, restoring the document, brings the shape back.
-import { defaultShape, SHAPES, shapePoints, shapeSchema, type PathShape, type ShapeKind } from '../engine/path-shapes';
-import { LIMITS, MAX_COORDINATE, type MotionPath, type SceneDoc, type Vec3 } from '../engine/schema';
+import { defaultShape, SHAPES, shapeCorners, shapePoints, shapeSchema, type PathShape, type ShapeKind } from '../engine/path-shapes';
+import { LIMITS, MAX_COORDINATE, type Clip, type MotionPath, type SceneDoc, type Vec3 } from '../engine/schema';
 import { findClip, freshId, targetObjectIds } from './edits';
 
 export type PathKind = ShapeKind | 'freeform';
@@ -23,9 +23,18 @@ function replacePath(doc: SceneDoc, pathId: string, change: (path: MotionPath) =
   return { ...doc, paths };
 }
 
-/** The path with its shape's vertices made again. */
+/** The path with its shape's vertices (and corners) made again. */
 function withShape(path: MotionPath, shape: PathShape): MotionPath {
-  return { ...path, shape, points: shapePoints(shape) };
+  const { corners: _corners, ...rest } = path;
+  const corners = shapeCorners(shape);
+  return { ...rest, shape, points: shapePoints(shape), ...(corners.length ? { corners } : {}) };
+}
+
+/** The path with `corners` (sorted, each once; none is written as no field). */
+function withCorners(path: MotionPath, corners: Iterable<number>): MotionPath {
+  const { corners: _corners, ...rest } = path;
+  const sorted = [...new Set(corners)].sort((a, b) => a - b);
+  return sorted.length ? { ...rest, corners: sorted } : rest;
 }
 
 /** A new path of `kind`, placed so that it starts at `origin` (where its object stands). */
@@ -40,20 +49,34 @@ export function makePath(id: string, name: string, kind: PathKind, origin: Vec3)
   return withShape({ id, name, points: [], smoothness: info.smoothness, closed: info.closed }, shape);
 }
 
-/** Gives a Motion Path clip a new path of `kind`, starting where the clip's object stands. */
+/**
+ * Gives a Motion Path clip a new path of `kind`, starting where the clip's object stands. The
+ * clip's old path goes when no other clip uses it (no stray line is left). A clip on a new Bounce
+ * path whose Easing is still the default takes Physical timing.
+ */
 export function createPathForClip(doc: SceneDoc, clipId: string, kind: PathKind): SceneDoc {
   const found = findClip(doc, clipId);
-  if (!found || doc.paths.length >= LIMITS.paths) return doc;
+  const oldPathId = found?.clip.params.pathId;
+  const replacing = typeof oldPathId === 'string' && !pathUsedElsewhere(doc, oldPathId, clipId);
+  if (!found || doc.paths.length - (replacing ? 1 : 0) >= LIMITS.paths) return doc;
   const [first] = targetObjectIds(doc, found.track.target);
   const object = doc.objects.find((o) => o.id === first);
   const origin = object?.position ?? [0, 0, 0];
   const label = kind === 'freeform' ? 'Freeform' : SHAPES[kind].label;
   const id = freshId(doc, 'path');
   const path = makePath(id, `${object?.name ?? 'Path'} ${label.toLowerCase()}`, kind, origin);
-  const tracks = doc.tracks.map((track, t) =>
-    t !== found.trackIndex ? track : { ...track, clips: track.clips.map((c) => (c.id === clipId ? { ...c, params: { ...c.params, pathId: id } } : c)) },
-  );
-  return { ...doc, paths: [...doc.paths, path], tracks };
+  const physical = kind === 'bounce' && isDefaultEasing(found.clip.easing);
+  const retarget = (c: Clip): Clip => ({ ...c, params: { ...c.params, pathId: id }, ...(physical ? { easing: { ...c.easing, mode: 'physical' } } : {}) });
+  const tracks = doc.tracks.map((track, t) => (t !== found.trackIndex ? track : { ...track, clips: track.clips.map((c) => (c.id === clipId ? retarget(c) : c)) }));
+  const kept = replacing ? doc.paths.filter((p) => p.id !== oldPathId) : doc.paths;
+  return { ...doc, paths: [...kept, path], tracks };
+}
+
+const isDefaultEasing = (easing: Clip['easing']) => easing.mode === 'slowInSlowOut' && easing.startSpeed === 1 && easing.endSpeed === 1;
+
+/** Whether a clip other than `clipId` moves along path `pathId`. */
+function pathUsedElsewhere(doc: SceneDoc, pathId: string, clipId: string): boolean {
+  return doc.tracks.some((track) => track.clips.some((c) => c.id !== clipId && c.params.pathId === pathId));
 }
 
 /** Changes parameters of a path's shape (its position and rotation too); refused when out of range. */
@@ -102,7 +125,8 @@ export function insertVertex(doc: SceneDoc, pathId: string, index: number, point
     if (!inRange(point) || index < 0 || index > path.points.length || path.points.length >= LIMITS.pathPoints) return null;
     const points = [...path.points];
     points.splice(index, 0, [point[0], point[1], point[2]]);
-    return freeform({ ...path, points });
+    // The new vertex is smooth; the corners after it move up one.
+    return freeform(withCorners({ ...path, points }, (path.corners ?? []).map((c) => (c >= index ? c + 1 : c))));
   });
 }
 
@@ -110,9 +134,25 @@ export function insertVertex(doc: SceneDoc, pathId: string, index: number, point
 export function deleteVertex(doc: SceneDoc, pathId: string, index: number): SceneDoc {
   return replacePath(doc, pathId, (path) => {
     if (path.points.length <= 2 || index < 0 || index >= path.points.length) return null;
-    return freeform({ ...path, points: path.points.filter((_, i) => i !== index) });
+    const corners = (path.corners ?? []).filter((c) => c !== index).map((c) => (c > index ? c - 1 : c));
+    return freeform(withCorners({ ...path, points: path.points.filter((_, i) => i !== index) }, corners));
   });
 }
+
+/** Makes a vertex a corner (sharp at any Smoothness) or smooth; a parametric shape becomes freeform. */
+export function setVertexCorner(doc: SceneDoc, pathId: string, index: number, corner: boolean): SceneDoc {
+  return replacePath(doc, pathId, (path) => {
+    if (index < 0 || index >= path.points.length) return null;
+    const corners = new Set(path.corners ?? []);
+    if (corners.has(index) === corner) return null;
+    if (corner) corners.add(index);
+    else corners.delete(index);
+    return freeform(withCorners(path, corners));
+  });
+}
+
+/** Whether vertex `index` of a path is a corner. */
+export const isCorner = (path: Pick<MotionPath, 'corners'>, index: number) => path.corners?.includes(index) ?? false;
 
 /** Moves a whole path (paper Figure 2h); clips keep their timing, so the animation follows. A shape stays a shape. */
 export function translatePath(doc: SceneDoc, pathId: string, delta: Vec3): SceneDoc {

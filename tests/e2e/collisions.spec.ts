@@ -34,14 +34,15 @@ test('hovering a marker names the other object and shows the point and normal; c
   await floorRow(page).locator('.contact-marker').nth(1).hover();
   const floorDetails = page.getByRole('tooltip');
   await expect(floorDetails).toContainText('Contact with Ball');
-  await expect(floorDetails).toContainText('Frames 56–57 (1.87–1.90 s)'); // the ball touches the floor between them
+  // The contact vertex is a corner: the ball strikes the floor and leaves it within the frame.
+  await expect(floorDetails).toContainText('Frame 56 (1.87 s)');
   await page.mouse.move(5, 5);
   await expect(page.getByRole('tooltip')).toHaveCount(0);
 
   await markers.nth(1).hover();
   const details = page.getByRole('tooltip');
   await expect(details).toContainText('Contact with Floor');
-  await expect(details).toContainText(/Point \(-0\.3\d, 0\.00, 0\.00\)/);
+  await expect(details).toContainText('Point (-0.40, 0.00, 0.00)'); // the contact vertex
   await expect(details).toContainText('Normal (0.00, 1.00, 0.00)'); // the floor pushes the ball up
   await markers.nth(1).click();
   await expect(page.getByRole('slider', { name: 'Time' })).toHaveAttribute('aria-valuetext', '1.87 s · frame 56');
@@ -125,15 +126,16 @@ test('“Add squash here” on a marker adds a squash centred on the contact wit
   await expect(row.getByRole('button', { name: 'Squash »' })).toHaveCount(1);
   await expect(row.getByRole('button', { name: 'Stretch «' })).toHaveCount(1);
   await expect(page.locator('.tl-status')).toHaveText('Added a squash at the contact at 1.87 s, with stretches around it.');
-  // Centred on the contact (frames 56–57): 1.80–1.97 s.
-  await expect(row.getByRole('button', { name: 'Squash »' })).toHaveAttribute('title', /1\.80–1\.97 s/);
+  // Centred on the contact (frame 56, 1.87 s): 1.78–1.95 s.
+  await expect(row.getByRole('button', { name: 'Squash »' })).toHaveAttribute('title', /1\.78–1\.95 s/);
   // The squash pauses the path: the ball's centre holds still across it, and it is squashed (wider than tall).
+  // Frames 55 and 57 lie a frame either side of the contact, equally squashed.
   await setTime(page, 55 / 30);
   const early = await findColour(page, 'red');
-  await setTime(page, 58 / 30);
+  await setTime(page, 57 / 30);
   const late = await findColour(page, 'red');
   expect(Math.abs((early.minX + early.maxX) / 2 - (late.minX + late.maxX) / 2)).toBeLessThan(3);
-  await setTime(page, 57 / 30);
+  await setTime(page, 56 / 30);
   const squashed = await findColour(page, 'red');
   const ratio = (b: typeof squashed) => (b.maxX - b.minX) / (b.maxY - b.minY);
   expect(ratio(squashed)).toBeGreaterThan(1.3 * ratio(before));

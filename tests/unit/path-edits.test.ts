@@ -21,35 +21,59 @@ describe('path edits', () => {
     expect(path.shape?.kind).toBe('helix');
     expect(path.points[0]!.map((c) => Number(c.toFixed(9)))).toEqual([1, 2, 3]);
     expect(path.points).toEqual(shapePoints(path.shape!));
+    // The clip's old path, used by nothing else, is gone: no stray line.
+    expect(doc.paths.map((p) => p.id)).toEqual([pathId]);
+  });
+
+  it('keeps the old path when another clip still moves along it', () => {
+    const shared = restore(rawScene({
+      objects: [object('ball', 'ball')],
+      paths: [{ id: 'p', name: 'p', points: [[0, 0, 0], [1, 0, 0]] }],
+      tracks: [track('t', 'motionPath', 'ball', [linearClip('c', 0, 1, { pathId: 'p' }), linearClip('d', 2, 1, { pathId: 'p' })])],
+    }));
+    const doc = createPathForClip(shared, 'c', 'circle');
+    expect(doc.paths.map((p) => p.id)).toContain('p');
     expect(doc.paths).toHaveLength(2);
+  });
+
+  it('a new Bounce path gives a clip still on the default Easing physical timing, and leaves a chosen Easing alone', () => {
+    const eased = restore(rawScene({
+      objects: [object('ball', 'ball')],
+      paths: [{ id: 'p', name: 'p', points: [[0, 0, 0], [1, 0, 0]] }],
+      tracks: [track('t', 'motionPath', 'ball', [{ id: 'c', start: 0, duration: 2, params: { pathId: 'p' } }, linearClip('d', 3, 1, { pathId: 'p' })])],
+    }));
+    const bounced = createPathForClip(eased, 'c', 'bounce');
+    expect(bounced.tracks[0]!.clips[0]!.easing.mode).toBe('physical');
+    expect(createPathForClip(eased, 'd', 'bounce').tracks[0]!.clips[1]!.easing.mode).toBe('none');
+    expect(createPathForClip(eased, 'c', 'circle').tracks[0]!.clips[0]!.easing.mode).toBe('slowInSlowOut');
   });
 
   it('creates a freeform path as a short line', () => {
     const doc = createPathForClip(base(), 'c', 'freeform');
-    const path = doc.paths[1]!;
+    const path = doc.paths.at(-1)!;
     expect(path.shape).toBeUndefined();
     expect(path.points).toEqual([[1, 2, 3], [3, 2, 3]]);
   });
 
   it('changing a shape parameter reshapes the path; out of range is refused', () => {
     const doc = createPathForClip(base(), 'c', 'circle');
-    const id = doc.paths[1]!.id;
+    const id = doc.paths.at(-1)!.id;
     const bigger = setShapeParams(doc, id, { radius: 3 });
-    const centre = bigger.paths[1]!.shape!.position;
-    for (const p of bigger.paths[1]!.points) expect(Math.hypot(p[0] - centre[0], p[2] - centre[2])).toBeCloseTo(3, 9);
+    const centre = bigger.paths.at(-1)!.shape!.position;
+    for (const p of bigger.paths.at(-1)!.points) expect(Math.hypot(p[0] - centre[0], p[2] - centre[2])).toBeCloseTo(3, 9);
     expect(setShapeParams(doc, id, { radius: -1 })).toBe(doc);
     expect(setShapeParams(doc, 'p', { radius: 2 })).toBe(doc); // freeform: no shape
   });
 
   it('editing a vertex of a shape makes it freeform, keeping its vertices', () => {
     const doc = createPathForClip(base(), 'c', 'polygon');
-    const id = doc.paths[1]!.id;
+    const id = doc.paths.at(-1)!.id;
     const moved = moveVertex(doc, id, 2, [9, 9, 9]);
-    expect(moved.paths[1]!.shape).toBeUndefined();
-    expect(moved.paths[1]!.points[2]).toEqual([9, 9, 9]);
-    expect(moved.paths[1]!.points[3]).toEqual(doc.paths[1]!.points[3]);
+    expect(moved.paths.at(-1)!.shape).toBeUndefined();
+    expect(moved.paths.at(-1)!.points[2]).toEqual([9, 9, 9]);
+    expect(moved.paths.at(-1)!.points[3]).toEqual(doc.paths.at(-1)!.points[3]);
     // The shape is still in the document before: undo (the store's previous document) brings it back.
-    expect(doc.paths[1]!.shape?.kind).toBe('polygon');
+    expect(doc.paths.at(-1)!.shape?.kind).toBe('polygon');
   });
 
   it('inserts and deletes vertices, keeping at least two', () => {
@@ -70,10 +94,10 @@ describe('path edits', () => {
     expect(evaluate(moved, 0.5)[0]!.position.toArray()).toEqual([expect.closeTo(1, 5), 5, 0]);
     expect(moved.tracks).toBe(doc.tracks);
     const shaped = createPathForClip(doc, 'c', 'star');
-    const id = shaped.paths[1]!.id;
+    const id = shaped.paths.at(-1)!.id;
     const shifted = translatePath(shaped, id, [1, 0, 0]);
-    expect(shifted.paths[1]!.shape?.kind).toBe('star');
-    expect(shifted.paths[1]!.points[0]![0]).toBeCloseTo(shaped.paths[1]!.points[0]![0] + 1, 9);
+    expect(shifted.paths.at(-1)!.shape?.kind).toBe('star');
+    expect(shifted.paths.at(-1)!.points[0]![0]).toBeCloseTo(shaped.paths.at(-1)!.points[0]![0] + 1, 9);
   });
 
   it('sets Smoothness and Closed, refusing out of range', () => {

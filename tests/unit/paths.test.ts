@@ -2,7 +2,7 @@
 // arc-length parameterisation, adaptive sampling, rotation-minimising frames, and Is Rotate To Path
 // with the object's own axis. The reproductions of issue 8's review are named as such.
 import { describe, expect, it } from 'vitest';
-import { Quaternion, Vector3 } from 'three';
+import { CatmullRomCurve3, Quaternion, Vector3 } from 'three';
 import { evaluate } from '../../src/engine/evaluate';
 import { bakePath, pathFrame, samplePath, type BakedPath } from '../../src/engine/path';
 import { defaultShape, shapePoints, shapeSchema, type PathShape } from '../../src/engine/path-shapes';
@@ -152,6 +152,38 @@ describe('baking a path', () => {
     const mid = new Vector3();
     samplePath(baked, 1 / 6, mid);
     expect(Math.abs(mid.y - mid.x)).toBeGreaterThan(0.01);
+  });
+
+  it('any Smoothness above 0 turns smoothly through every vertex, rounder as it grows; 0 keeps the corner', () => {
+    const corner: Vec3[] = [[0, 0, 0], [2, 0, 0], [2, 0, -2], [4, 0, -2]];
+    const turnAtVertex = (smoothness: number) => {
+      const baked = bakePath(path(corner, smoothness));
+      // The vertex (2, 0, 0) is two samples at one place: the end of segment 0 and the start of segment 1.
+      const j = baked.vertexSamples[1]!;
+      const incoming = v(Array.from(baked.tangents.subarray(3 * (j - 1), 3 * j)));
+      const outgoing = v(Array.from(baked.tangents.subarray(3 * j, 3 * j + 3)));
+      return incoming.angleTo(outgoing) * DEG;
+    };
+    expect(turnAtVertex(0)).toBeCloseTo(90, 3);
+    for (const smoothness of [0.05, 0.35, 0.5, 1]) expect(turnAtVertex(smoothness), `Smoothness ${smoothness}`).toBeLessThan(0.5);
+    // Rounder as it grows: the path's midpoint between the corner's two vertices leaves the chord further.
+    const bulge = (smoothness: number) => {
+      const dense = walk(bakePath(path(corner, smoothness)), 2000);
+      return Math.max(...dense.filter((p) => p.x > 1.99 && p.x < 2.5 && p.z > -2).map((p) => p.x - 2));
+    };
+    expect(bulge(0.2)).toBeGreaterThan(0);
+    expect(bulge(0.5)).toBeGreaterThan(bulge(0.2));
+    expect(bulge(1)).toBeGreaterThan(bulge(0.5));
+  });
+
+  it('Smoothness 1 is the centripetal Catmull-Rom spline itself', () => {
+    const points: Vec3[] = [[0, 0, 0], [1, 2, 0], [3, 2, 1], [3, 0, 4]];
+    const spline = new CatmullRomCurve3(points.map(v), false, 'centripetal');
+    const dense = walk(bakePath(path(points, 1)), 600);
+    for (const t of [0.1, 0.3, 0.5, 0.7, 0.9]) {
+      const onSpline = spline.getPoint(t);
+      expect(Math.min(...dense.map((p) => p.distanceTo(onSpline)))).toBeLessThan(0.01);
+    }
   });
 
   it('equal progress steps cover equal distances within 1 % (arc length, seed 11)', () => {

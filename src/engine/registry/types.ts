@@ -145,6 +145,8 @@ export interface CurveInput {
   /** The clips of its track, sorted by start, and the clip's index among them. */
   siblings: readonly Clip[];
   index: number;
+  /** The baked path of a path id (null when there is none), for curves timed by their path. */
+  pathOf(id: unknown): BakedPath | null;
 }
 
 /** A clip's Animation curve during phase 0, open to rewriting by other tracks' Effects. */

@@ -1,5 +1,6 @@
 // paper §4.2.1 and §4.2.3: parameters every clip has — Clip Direction, Easing with its speeds
-// (Slow-in exposes End Speed, Slow-out Start Speed, None both), and the Animation Curve.
+// (Slow-in exposes End Speed, Slow-out Start Speed, None both; a motion path clip may also take
+// Physical timing, engine/physical-timing.ts), and the Animation Curve.
 import type { ResolvedCluster } from '../../engine/cluster';
 import type { Clip, EasingMode } from '../../engine/schema';
 import { isMixed, patchClipsEasing, setClipsDirection } from '../../store/multi-clip-edits';
@@ -14,6 +15,13 @@ const EASING_OPTIONS: readonly Option<EasingMode>[] = [
   { value: 'slowOut', label: 'Slow-out' },
   { value: 'none', label: 'None' },
 ];
+const PHYSICAL_OPTION: Option<EasingMode> = { value: 'physical', label: 'Physical (gravity)' };
+
+/**
+ * Whether a clip can take Physical timing: null when it cannot (not a Motion Path clip), else
+ * whether its path has hops gravity can time (corners and height).
+ */
+export type PhysicalTiming = null | { hops: boolean };
 
 const DIRECTIONS: readonly { value: Clip['direction']; label: string }[] = [
   { value: 'forward', label: 'Forward »' },
@@ -26,7 +34,7 @@ export function exposedSpeeds(mode: EasingMode): { start: boolean; end: boolean 
 }
 
 /** `clips`: the clips being edited, the active one first (its values are the ones shown). */
-export function CommonSection({ clips, cluster }: { clips: readonly Clip[]; cluster: Pick<ResolvedCluster, 'custom'> }) {
+export function CommonSection({ clips, cluster, physical = null }: { clips: readonly Clip[]; cluster: Pick<ResolvedCluster, 'custom'>; physical?: PhysicalTiming }) {
   const clip = clips[0]!;
   const clipId = clip.id;
   const ids = clips.map((c) => c.id);
@@ -57,7 +65,7 @@ export function CommonSection({ clips, cluster }: { clips: readonly Clip[]; clus
         label="Easing"
         value={easing.mode}
         mixed={mixed((c) => c.easing.mode)}
-        options={EASING_OPTIONS}
+        options={physical ? [...EASING_OPTIONS, PHYSICAL_OPTION] : EASING_OPTIONS}
         disabled={cluster.custom}
         onChange={(mode) => apply((doc) => patchClipsEasing(doc, ids, { mode }), `change Easing${subject}`)}
       />
@@ -65,6 +73,13 @@ export function CommonSection({ clips, cluster }: { clips: readonly Clip[]; clus
         <p className="hint">This track&apos;s node graph defines its own curve; Easing does not change it.</p>
       ) : (
         <>
+          {easing.mode === 'physical' && (
+            <p className="hint" data-testid="physical-hint">
+              {physical?.hops
+                ? 'Each hop between corner vertices lasts as long as gravity makes it: slow at the top, fast at the floor.'
+                : 'Physical timing needs a path with corner vertices and height (a Bounce path); until then the clip eases in and out.'}
+            </p>
+          )}
           {speeds.start && (
             <SliderField
               label="Start Speed"

@@ -13,7 +13,9 @@ import { presetCluster, runningCluster } from '../../engine/cluster';
 import { graphUsers } from '../../store/graph-edits';
 import { clipInactiveReason } from '../../engine/requirements';
 import { applyTiming } from './clip-edits';
-import { CommonSection } from './CommonSection';
+import { CommonSection, type PhysicalTiming } from './CommonSection';
+import { bakedPathOf } from '../../engine/compile';
+import { physicalCurve } from '../../engine/physical-timing';
 import { ObjectSection } from './ObjectSection';
 import { NumberField, Section } from './ParamFields';
 import { durationRange, START_RANGE } from '../fields/ranges';
@@ -44,7 +46,14 @@ function clipInspectorView(doc: SceneDoc, selectedClipIds: readonly string[]) {
     owners: [...new Set(locations.map((l) => targetName(doc, l.track.target)))],
     paths: doc.paths,
     fps: doc.settings.fps,
+    physical: physicalTimingOf(doc, track.stylization, active.clip.params.pathId),
   };
+}
+
+function physicalTimingOf(doc: SceneDoc, stylization: string, pathId: unknown): PhysicalTiming {
+  if (stylization !== 'motionPath') return null;
+  const path = doc.paths.find((p) => p.id === pathId);
+  return { hops: !!path && physicalCurve(bakedPathOf(path)) !== null };
 }
 type ClipInspectorView = NonNullable<ReturnType<typeof clipInspectorView>>;
 
@@ -75,7 +84,7 @@ function ClipInspector({ view, selectedCount }: { view: ClipInspectorView; selec
           {others} other selected clip{others === 1 ? ' is' : 's are'} of another kind and {others === 1 ? 'is' : 'are'} not edited here; click one to edit its kind.
         </p>
       )}
-      <CommonSection clips={clips} cluster={cluster} />
+      <CommonSection clips={clips} cluster={cluster} physical={view.physical} />
       <Section title="Timing">
         <NumberField label="Start" unit="s" value={clip.start} mixed={isMixed(clips.map((c) => c.start))} range={START_RANGE} onCommit={(start) => applyTiming(ids, { start })} />
         <NumberField

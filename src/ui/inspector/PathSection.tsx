@@ -6,7 +6,7 @@ import type { z } from 'zod';
 import { SHAPE_KINDS, SHAPES, shapeSchema, type PathShape } from '../../engine/path-shapes';
 import type { Clip, MotionPath, SceneDoc, Vec3 } from '../../engine/schema';
 import {
-  createPathForClip, deleteVertex, moveVertex, setPathProps, setShapeParams, translatePath, type PathKind,
+  createPathForClip, deleteVertex, isCorner, moveVertex, setPathProps, setShapeParams, setVertexCorner, translatePath, type PathKind,
 } from '../../store/path-edits';
 import { useScene } from '../../store/scene-store';
 import { useUi, type WorkingPlane } from '../../store/ui-store';
@@ -73,6 +73,11 @@ function VertexFields({ path }: { path: MotionPath }) {
         range={COORDINATES}
         onCommit={(point) => apply((doc) => moveVertex(doc, path.id, index, point), 'move path vertex')}
       />
+      <CheckboxField
+        label="Corner"
+        checked={isCorner(path, index)}
+        onChange={(corner) => apply((doc) => setVertexCorner(doc, path.id, index, corner), corner ? 'make vertex a corner' : 'make vertex smooth')}
+      />
       <button
         type="button"
         disabled={path.points.length <= 2}
@@ -121,7 +126,8 @@ export function PathSection({ clip, paths }: { clip: Clip; paths: readonly Motio
           <VertexFields path={path} />
           <p className="hint">
             In the viewport: drag a handle to move a vertex on the working plane, drag the line to move the path, click the line to add a
-            vertex, shift-click to add one after the selected vertex, Delete to remove it.
+            vertex, shift-click to add one after the selected vertex, Delete to remove it, double-click a vertex (or press C) to make it a
+            corner (sharp, like a bounce&apos;s contact) or smooth.
           </p>
         </>
       )}

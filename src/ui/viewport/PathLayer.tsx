@@ -2,7 +2,8 @@
 // (and the selected clip's) highlighted with handles at its vertices, and the object's place on its
 // path at the playhead. Drag a handle to move a vertex on the working plane, drag the line to move
 // the whole path (Figure 2h), click the line to add a vertex there, shift-click to add one after the
-// selected vertex, Delete to remove it. Each edit is one undo step; the marker moves per frame
+// selected vertex, Delete to remove it, double-click a handle (or press C) to make its vertex a
+// corner or smooth again; corners are drawn larger and darker. Each edit is one undo step; the marker moves per frame
 // without rendering React.
 import { useFrame, useThree, type ThreeEvent } from '@react-three/fiber';
 import { useEffect, useMemo } from 'react';
@@ -12,7 +13,7 @@ import { compiledSceneOf } from '../../engine/evaluate';
 import { nearestSegment, samplePathAt } from '../../engine/path';
 import type { MotionPath, SceneDoc, Vec3 } from '../../engine/schema';
 import { findClip } from '../../store/edits';
-import { deleteVertex, insertVertex, moveVertex, pathsOfObject, translatePath } from '../../store/path-edits';
+import { deleteVertex, insertVertex, isCorner, moveVertex, pathsOfObject, setVertexCorner, translatePath } from '../../store/path-edits';
 import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';
 import { useSceneValue } from '../hooks/useSceneValue';
@@ -27,6 +28,7 @@ export const PATH_COLOUR = '#12b886';
 const lineMaterial = new LineBasicMaterial({ color: PATH_COLOUR, depthTest: false, transparent: true });
 const fadedMaterial = new LineBasicMaterial({ color: '#8a93a0', depthTest: false, transparent: true, opacity: 0.35 });
 const handleMaterial = new PointsMaterial({ color: PATH_COLOUR, size: 10, sizeAttenuation: false, depthTest: false, transparent: true });
+const cornerMaterial = new PointsMaterial({ color: '#0a5c45', size: 14, sizeAttenuation: false, depthTest: false, transparent: true });
 const selectedMaterial = new PointsMaterial({ color: '#d01fd0', size: 14, sizeAttenuation: false, depthTest: false, transparent: true });
 const markerMaterial = new PointsMaterial({ color: '#1d2433', size: 12, sizeAttenuation: false, depthTest: false, transparent: true });
 
@@ -127,6 +129,18 @@ function PathView({ path, highlighted, selectedIndex, context }: { path: MotionP
     object.userData.pathHandles = path.id;
     return object;
   }, [path.points, path.id]);
+  const corners = useMemo(() => {
+    const cornerPoints = (path.corners ?? []).flatMap((c) => path.points[c] ?? []);
+    if (cornerPoints.length === 0) return null;
+    const geometry = new BufferGeometry();
+    geometry.setAttribute('position', new BufferAttribute(Float32Array.from(cornerPoints), 3));
+    const object = new Points(geometry, cornerMaterial);
+    object.frustumCulled = false;
+    // Under the handles (which take the picks), over the line.
+    object.renderOrder = 12.5;
+    object.raycast = () => {};
+    return object;
+  }, [path.points, path.corners]);
   const selected = useMemo(() => {
     const point = selectedIndex === null ? null : path.points[selectedIndex];
     if (!point) return null;
@@ -140,6 +154,7 @@ function PathView({ path, highlighted, selectedIndex, context }: { path: MotionP
   useEffect(() => () => line.geometry.dispose(), [line]);
   useEffect(() => () => handles.geometry.dispose(), [handles]);
   useEffect(() => () => selected?.geometry.dispose(), [selected]);
+  useEffect(() => () => corners?.geometry.dispose(), [corners]);
 
   const onHandleDown = (event: ThreeEvent<PointerEvent>) => {
     if (event.nativeEvent.button !== 0 || event.nativeEvent.shiftKey || event.index === undefined) return;
@@ -148,6 +163,11 @@ function PathView({ path, highlighted, selectedIndex, context }: { path: MotionP
     const anchor = path.points[index]!;
     useUi.getState().selectVertex({ pathId: path.id, index });
     dragOnPlane(event.nativeEvent, context, anchor, 'move path vertex', (doc, d) => moveVertex(doc, path.id, index, [anchor[0] + d[0], anchor[1] + d[1], anchor[2] + d[2]]));
+  };
+  const onHandleDoubleClick = (event: ThreeEvent<MouseEvent>) => {
+    if (event.index === undefined) return;
+    event.stopPropagation();
+    toggleCorner(path.id, event.index);
   };
   const onLineDown = (event: ThreeEvent<PointerEvent>) => {
     if (event.nativeEvent.button !== 0 || event.nativeEvent.shiftKey) return;
@@ -166,10 +186,21 @@ function PathView({ path, highlighted, selectedIndex, context }: { path: MotionP
   return (
     <>
       <primitive object={line} onPointerDown={highlighted ? onLineDown : undefined} onClick={highlighted ? stop : undefined} />
-      {highlighted && <primitive object={handles} onPointerDown={onHandleDown} onClick={stop} />}
+      {highlighted && corners && <primitive object={corners} />}
+      {highlighted && <primitive object={handles} onPointerDown={onHandleDown} onClick={stop} onDoubleClick={onHandleDoubleClick} />}
       {highlighted && selected && <primitive object={selected} />}
     </>
   );
+}
+
+/** Makes a vertex a corner, or a corner smooth: one undo step, said in the status line. */
+function toggleCorner(pathId: string, index: number): void {
+  const path = useScene.getState().doc.paths.find((p) => p.id === pathId);
+  if (!path || index >= path.points.length) return;
+  const corner = !isCorner(path, index);
+  useScene.getState().apply((doc) => setVertexCorner(doc, pathId, index, corner), corner ? 'make vertex a corner' : 'make vertex smooth');
+  useUi.getState().selectVertex({ pathId, index });
+  useUi.getState().setStatus(`Vertex ${index + 1} is ${corner ? 'a corner' : 'smooth'}`);
 }
 
 /** The selected object's place on its path at the playhead: read per frame from the engine's motion context. */
@@ -252,6 +283,12 @@ export function PathLayer() {
       if (!selectedVertex || isTextEntry(event.target) || event.ctrlKey || event.metaKey) return;
       if (event.key === 'Escape') {
         useUi.getState().selectVertex(null);
+        return;
+      }
+      if (event.key === 'c' || event.key === 'C') {
+        event.preventDefault();
+        event.stopImmediatePropagation();
+        toggleCorner(selectedVertex.pathId, selectedVertex.index);
         return;
       }
       if (event.key !== 'Delete' && event.key !== 'Backspace') return;
