@@ -1,7 +1,9 @@
 // Sway past the paper (§2.3, Figure 2g): from an event marker, a squash and stretch in one action.
 // A squash clip centred on the contact, a stretch into it and one out of it; the squash pauses the
 // motion path over its span (squash-stretch.ts), and the pause holds the progress at its middle,
-// which is the impact.
+// which is the impact. The stretches are sized to the motion: the one into the impact starts no
+// earlier than the top of the fall (where the object stops rising away from the surface), the one
+// out of it ends no later than the next top; an object that stays on the surface gets none after.
 import { Quaternion, Vector3 } from 'three';
 import { trackCluster } from '../engine/cluster';
 import { evaluate } from '../engine/evaluate';
@@ -45,6 +47,28 @@ function squashFrame(doc: SceneDoc, contact: ContactAt, time: number): Pick<Clip
   return { scaleAxis, scaleCenter: 'freeform', scaleCenterPoint: [round3(point.x), round3(point.y), round3(point.z)] };
 }
 
+/**
+ * Going from `from` in `direction` (−1 back, +1 on) frame by frame, at most `limit` seconds: the
+ * time where the object is farthest from the surface along `normal` before it turns back (the
+ * top of the hop), or the limit. On the way out, an object that does not leave the surface has
+ * its top where it starts.
+ */
+function apexTime(doc: SceneDoc, objectIndex: number, normal: Vec3, from: number, direction: -1 | 1, limit: number): number {
+  const n = new Vector3(...normal);
+  const height = (t: number) => evaluate(doc, Math.max(0, t))[objectIndex]!.position.dot(n);
+  const step = 1 / doc.settings.fps;
+  let t = from, h = height(from);
+  for (let k = 1; k * step <= limit + EPSILON; k++) {
+    const next = from + direction * k * step;
+    if (next < 0) break;
+    const hNext = height(next);
+    if (hNext <= h + 1e-6) return t;
+    t = next;
+    h = hNext;
+  }
+  return from + direction * limit;
+}
+
 export function addSquashAtContact(doc: SceneDoc, contact: ContactAt): SquashResult {
   const object = doc.objects.find((o) => o.id === contact.objectId);
   if (!object) return fail(doc, 'That object is no longer in the scene.');
@@ -63,9 +87,10 @@ export function addSquashAtContact(doc: SceneDoc, contact: ContactAt): SquashRes
   const taken = new Set<string>();
   const existing = tracks[0];
   const track: Track = existing ?? { id: freshId(doc, `${object.id}-squashStretch`, taken), target, stylization: 'squashStretch', graphId: null, muted: false, clips: [] };
-  // The stretches fill what room the track has on either side, up to their length.
-  const before = Math.max(0, squashStart - stretch, ...track.clips.filter((c) => c.start + c.duration <= squashStart + EPSILON).map((c) => c.start + c.duration));
-  const after = Math.min(squashEnd + stretch, ...track.clips.filter((c) => c.start >= squashEnd - EPSILON).map((c) => c.start));
+  // The stretches fill what room the track has on either side, up to their length and the tops.
+  const index = doc.objects.indexOf(object);
+  const before = Math.max(0, squashStart - stretch, apexTime(doc, index, contact.normal, squashStart, -1, stretch), ...track.clips.filter((c) => c.start + c.duration <= squashStart + EPSILON).map((c) => c.start + c.duration));
+  const after = Math.min(squashEnd + stretch, apexTime(doc, index, contact.normal, squashEnd, 1, stretch), ...track.clips.filter((c) => c.start >= squashEnd - EPSILON).map((c) => c.start));
   const frame = 1 / fps - EPSILON;
 
   const shape = squashFrame(doc, contact, centre);
@@ -87,4 +112,29 @@ export function addSquashAtContact(doc: SceneDoc, contact: ContactAt): SquashRes
   const updated: Track = { ...track, clips: [...track.clips, ...added].sort((a, b) => a.start - b.start) };
   const tracksOut = existing ? doc.tracks.map((t) => (t === existing ? updated : t)) : [...doc.tracks, updated];
   return { doc: { ...doc, tracks: tracksOut }, clipIds: added.map((c) => c.id), error: null };
+}
+
+export interface EveryContactResult {
+  doc: SceneDoc;
+  clipIds: string[];
+  /** Contacts that got a squash, and those that already had one (or had no room). */
+  added: number;
+  skipped: number;
+}
+
+/** A squash with its stretches at each of an object's contacts, in time order: one document. */
+export function addSquashAtEveryContact(doc: SceneDoc, contacts: readonly ContactAt[]): EveryContactResult {
+  let next = doc;
+  const clipIds: string[] = [];
+  let added = 0, skipped = 0;
+  for (const contact of [...contacts].sort((a, b) => a.time - b.time)) {
+    const result = addSquashAtContact(next, contact);
+    if (result.error !== null) skipped++;
+    else {
+      added++;
+      next = result.doc;
+      clipIds.push(...result.clipIds);
+    }
+  }
+  return { doc: next, clipIds, added, skipped };
 }

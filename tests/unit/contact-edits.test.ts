@@ -5,7 +5,7 @@ import { Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { contactMarkers } from '../../src/engine/collision/sweep';
 import { compiledSceneOf, evaluate } from '../../src/engine/evaluate';
-import { addSquashAtContact } from '../../src/store/contact-edits';
+import { addSquashAtContact, addSquashAtEveryContact } from '../../src/store/contact-edits';
 import { markerFrom } from '../../src/store/contacts';
 import { restore } from './helpers/scene';
 
@@ -82,5 +82,42 @@ describe('adding a squash at a contact', () => {
 
   it('says so when the object is gone', () => {
     expect(addSquashAtContact(doc, { ...contact, objectId: 'nobody' }).error).toBe('That object is no longer in the scene.');
+  });
+});
+
+describe('stretches sized to the motion, and a squash at every contact', () => {
+  const doc = unrolled();
+  const ball = doc.objects.findIndex((o) => o.id === 'ball');
+  const height = (d: typeof doc, t: number) => evaluate(d, t)[ball]!.position.y;
+  const contacts = contactMarkers(doc).filter((m) => m.b === 'ball').map((m) => ({ objectId: 'ball', time: m.start, end: m.end, point: m.point, normal: markerFrom(m, 'ball').normal }));
+
+  it('a stretch into a contact starts no earlier than the top of the fall, and one out of it ends no later than the next top', () => {
+    const all = addSquashAtEveryContact(doc, contacts);
+    const clips = all.doc.tracks.find((t) => t.stylization === 'squashStretch')!.clips;
+    for (const clip of clips.filter((c) => c.params.squashOrStretch === 'stretch')) {
+      const [from, to] = clip.direction === 'forward' ? [clip.start, clip.start + clip.duration] : [clip.start + clip.duration, clip.start];
+      // From its far end towards the contact the ball only comes nearer the floor: no top inside the stretch.
+      const step = (to - from) / 12;
+      for (let k = 0; k < 12; k++) expect(height(doc, from + (k + 1) * step), `stretch at ${clip.start.toFixed(2)} s`).toBeLessThanOrEqual(height(doc, from + k * step) + 1e-6);
+    }
+    // The first fall (from 2.6 at 0 s to the floor at 0.77 s) is longer than a stretch: the whole 0.3 s.
+    const first = clips[0]!;
+    expect(first.params.squashOrStretch).toBe('stretch');
+    expect(first.duration).toBeCloseTo(0.3, 9);
+  });
+
+  it('adds a squash and its stretches at each contact as one document, skipping those that have one', () => {
+    const all = addSquashAtEveryContact(doc, contacts);
+    expect(all.added).toBe(contacts.length);
+    expect(all.skipped).toBe(0);
+    const squashes = all.doc.tracks.find((t) => t.stylization === 'squashStretch')!.clips.filter((c) => c.params.squashOrStretch === 'squash');
+    expect(squashes).toHaveLength(contacts.length);
+    contacts.forEach((contact, i) => expect(squashes[i]!.start).toBeLessThanOrEqual(contact.time + 1e-9));
+    // The rolling end of the path (a long contact): squashed as it lands, no stretch out of it.
+    const last = all.doc.tracks.find((t) => t.stylization === 'squashStretch')!.clips.at(-1)!;
+    expect(last.params.squashOrStretch).toBe('squash');
+    const again = addSquashAtEveryContact(all.doc, contacts);
+    expect(again.doc).toBe(all.doc);
+    expect(again.skipped).toBe(contacts.length);
   });
 });

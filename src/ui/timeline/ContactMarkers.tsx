@@ -8,7 +8,7 @@ import type { Vec3 } from '../../engine/schema';
 import { markerFrom, useContacts } from '../../store/contacts';
 import { useScene } from '../../store/scene-store';
 import { useDismiss } from '../useDismiss';
-import { addSquashAtMarker, goToMarker } from './marker-commands';
+import { addSquashAtEveryMarker, addSquashAtMarker, goToMarker } from './marker-commands';
 
 const HOVER_GRACE_MS = 200;
 /** Room the details need below a marker (px), about their height. */
@@ -124,6 +124,11 @@ function MarkerView({ marker, objectId, zoom, stale }: { marker: ContactMarker; 
             <li role="none">
               <button type="button" role="menuitem" onClick={() => { setMenuAt(null); addSquashAtMarker(marker, objectId); }}>
                 Add squash here
+              </button>
+            </li>
+            <li role="none">
+              <button type="button" role="menuitem" onClick={() => { setMenuAt(null); addSquashAtEveryMarker(objectId); }}>
+                Add squash at every contact
               </button>
             </li>
             <li role="none">

@@ -9,6 +9,8 @@ import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';
 import { PresetIcon } from '../library/PresetIcon';
 import type { TimelineRow } from './rows';
+import { useContacts } from '../../store/contacts';
+import { addSquashAtEveryMarker } from './marker-commands';
 
 /** Adds a preset clip to a row at the playhead, for people who do not drag. */
 export function addPresetAtPlayhead(row: TimelineRow, stylization: Stylization, graph?: { id: string; name: string }): void {
@@ -33,6 +35,7 @@ export function RowHeader({ row, collapsed, selected }: Props) {
   const menu = useRef<HTMLDivElement>(null);
   useDismiss(menuOpen, menu, () => setMenuOpen(false));
   const isGroup = row.target.kind === 'group';
+  const contacts = useContacts((state) => (isGroup ? 0 : state.markers.filter((m) => m.a === row.id || m.b === row.id).length));
   const commitName = (name: string) => {
     setEditing(false);
     useScene.getState().apply((doc) => (isGroup ? renameGroup(doc, row.id, name) : renameObject(doc, row.id, name)), isGroup ? 'rename group' : 'rename object');
@@ -98,6 +101,20 @@ export function RowHeader({ row, collapsed, selected }: Props) {
                 </button>
               </li>
             ))}
+            {contacts > 0 && (
+              <li role="none" className="menu-separated">
+                <button
+                  type="button"
+                  role="menuitem"
+                  onClick={() => {
+                    setMenuOpen(false);
+                    addSquashAtEveryMarker(row.id);
+                  }}
+                >
+                  <PresetIcon stylization="squashStretch" /> Add squash at every contact ({contacts})
+                </button>
+              </li>
+            )}
           </ul>
         )}
       </div>
