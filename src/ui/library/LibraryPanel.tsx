@@ -1,13 +1,17 @@
 // The preset library (paper §4.2): drag a preset onto an object's row, or onto a free time range
-// of one of its tracks, to add a clip there. Clicking a preset adds it to the selected object at
-// the playhead. Plain pointer events: the card follows the pointer and the row under it lights up.
+// of one of its tracks, to add a clip there, placed by its context (store/drop-placement.ts; Alt
+// places freely). Clicking a preset adds it to the selected object at the playhead. Plain pointer
+// events: the card follows the pointer, the row under it lights up, and a ghost clip with its
+// times shows where it will land.
 import { useRef, type PointerEvent } from 'react';
 import { PRESETS } from '../../engine/presets';
 import { myStylizations, type LibraryEntry } from './my-stylizations';
 import { addClip, type Target } from '../../store/edits';
 import { usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
-import { snapCandidates, snapTime } from '../../store/snap';
+import { dropPlacement, type Placement } from '../../store/drop-placement';
+import { useContacts } from '../../store/contacts';
+import { targetObjectIds } from '../../store/edits';
 import { useUi } from '../../store/ui-store';
 import { useSceneValue } from '../hooks/useSceneValue';
 import { SNAP_PX, timeAtClientX } from '../timeline/geometry';
@@ -15,28 +19,35 @@ import { addPresetAtPlayhead } from '../timeline/RowHeader';
 import { timelineRows } from '../timeline/rows';
 import { PresetIcon } from './PresetIcon';
 
-/** Length of a clip dropped from the library. */
-const NEW_CLIP_SECONDS = 1;
-
-interface Drop {
+interface Drop extends Placement {
   target: Target;
   trackId?: string;
-  start: number;
   row: HTMLElement;
 }
 
-/** Where a preset released at (x, y) would land, or null when not over a timeline row. */
-function dropAt(x: number, y: number, snapping: boolean): Drop | null {
+/** Where `preset` released at (x, y) would land, or null when not over a timeline row. */
+function dropAt(preset: LibraryEntry, x: number, y: number, free: boolean): Drop | null {
   const row = (document.elementFromPoint(x, y) as HTMLElement | null)?.closest<HTMLElement>('[data-drop-row]');
   const lane = row?.querySelector<HTMLElement>('[data-lane]');
   if (!row || !lane) return null;
   const { doc } = useScene.getState();
   const zoom = useUi.getState().zoom;
-  const raw = timeAtClientX(x, lane.getBoundingClientRect().left, zoom);
-  const start = snapping ? snapTime(raw, snapCandidates(doc, new Set(), usePlayback.getState().time), SNAP_PX / zoom, doc.settings.fps).time : raw;
   const target: Target = { kind: row.dataset.targetKind === 'group' ? 'group' : 'object', id: row.dataset.dropRow! };
-  return { target, trackId: row.dataset.trackId, start, row };
+  const members = new Set(targetObjectIds(doc, target));
+  const contacts = useContacts.getState().markers.filter((m) => members.has(m.a) || members.has(m.b));
+  const placement = dropPlacement(doc, {
+    target,
+    stylization: preset.stylization,
+    time: timeAtClientX(x, lane.getBoundingClientRect().left, zoom),
+    threshold: SNAP_PX / zoom,
+    playhead: usePlayback.getState().time,
+    contacts,
+    free,
+  });
+  return { ...placement, target, trackId: row.dataset.trackId, row };
 }
+
+const seconds = (t: number) => `${t.toFixed(2)} s`;
 
 function PresetCard({ preset }: { preset: LibraryEntry }) {
   const ghost = useRef<HTMLDivElement>(null);
@@ -55,9 +66,12 @@ function PresetCard({ preset }: { preset: LibraryEntry }) {
     }
     if (!drop) return preview.current?.remove();
     preview.current ??= Object.assign(document.createElement('div'), { className: 'drop-preview' });
+    preview.current.dataset.testid = 'drop-preview';
     const zoom = useUi.getState().zoom;
     preview.current.style.left = `${drop.start * zoom}px`;
-    preview.current.style.width = `${NEW_CLIP_SECONDS * zoom}px`;
+    preview.current.style.width = `${drop.duration * zoom}px`;
+    preview.current.textContent = `${preset.label} ${seconds(drop.start)}–${seconds(drop.start + drop.duration)}`;
+    preview.current.title = drop.reason === 'free' ? 'Placed freely (Alt)' : 'Hold Alt to place freely';
     drop.row.querySelector('[data-lane]')?.appendChild(preview.current);
   };
   const onPointerDown = (event: PointerEvent<HTMLButtonElement>) => {
@@ -74,7 +88,7 @@ function PresetCard({ preset }: { preset: LibraryEntry }) {
       ghost.current.style.display = 'flex';
       ghost.current.style.transform = `translate(${event.clientX + 8}px, ${event.clientY + 8}px)`;
     }
-    highlight(dropAt(event.clientX, event.clientY, !event.altKey));
+    highlight(dropAt(preset, event.clientX, event.clientY, event.altKey));
   };
   const onPointerUp = (event: PointerEvent<HTMLButtonElement>) => {
     const state = drag.current;
@@ -83,11 +97,11 @@ function PresetCard({ preset }: { preset: LibraryEntry }) {
     drag.current = null;
     if (ghost.current) ghost.current.style.display = 'none';
     if (!state.moved) return addToSelection(preset);
-    const drop = dropAt(event.clientX, event.clientY, !event.altKey);
+    const drop = dropAt(preset, event.clientX, event.clientY, event.altKey);
     if (!drop) return;
     let clipId: string | null = null;
     useScene.getState().apply((doc) => {
-      const result = addClip(doc, { target: drop.target, stylization: preset.stylization, start: drop.start, duration: NEW_CLIP_SECONDS, trackId: drop.trackId, graphId: preset.graphId });
+      const result = addClip(doc, { target: drop.target, stylization: preset.stylization, start: drop.start, duration: drop.duration, trackId: drop.trackId, graphId: preset.graphId });
       clipId = result.clipId;
       return result.doc;
     }, `add ${preset.label} clip`);

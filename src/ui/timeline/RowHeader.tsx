@@ -2,7 +2,9 @@ import { useDismiss } from '../useDismiss';
 import { useRef, useState } from 'react';
 import { PRESETS, presetInfo } from '../../engine/presets';
 import type { Stylization } from '../../engine/schema';
-import { addClip } from '../../store/edits';
+import { addClip, targetObjectIds } from '../../store/edits';
+import { dropPlacement } from '../../store/drop-placement';
+import { SNAP_PX } from './geometry';
 import { renameGroup, renameObject, ungroup } from '../../store/scene-edits';
 import { usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
@@ -12,11 +14,15 @@ import type { TimelineRow } from './rows';
 import { useContacts } from '../../store/contacts';
 import { addSquashAtEveryMarker } from './marker-commands';
 
-/** Adds a preset clip to a row at the playhead, for people who do not drag. */
+/** Adds a preset clip to a row at the playhead, for people who do not drag: placed as a drop there would be. */
 export function addPresetAtPlayhead(row: TimelineRow, stylization: Stylization, graph?: { id: string; name: string }): void {
   let clipId: string | null = null;
   useScene.getState().apply((doc) => {
-    const result = addClip(doc, { target: row.target, stylization, start: usePlayback.getState().time, graphId: graph?.id });
+    const time = usePlayback.getState().time;
+    const members = new Set(targetObjectIds(doc, row.target));
+    const contacts = useContacts.getState().markers.filter((m) => members.has(m.a) || members.has(m.b));
+    const { start, duration } = dropPlacement(doc, { target: row.target, stylization, time, threshold: SNAP_PX / useUi.getState().zoom, playhead: time, contacts, free: false });
+    const result = addClip(doc, { target: row.target, stylization, start, duration, graphId: graph?.id });
     clipId = result.clipId;
     return result.doc;
   }, `add ${graph?.name ?? presetInfo(stylization).label} clip`);
