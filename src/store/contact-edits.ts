@@ -77,7 +77,9 @@ export function addSquashAtContact(doc: SceneDoc, contact: ContactAt): SquashRes
   const squash = frames(SQUASH_SECONDS), stretch = frames(STRETCH_SECONDS);
   // A brief contact (a bounce) is centred on; a long one (a landing that rolls on) is squashed as it starts.
   const centre = contact.end - contact.time <= squash ? (contact.time + contact.end) / 2 : contact.time;
-  const squashStart = Math.max(0, centre - squash / 2);
+  // Within the scene: a landing at its very end is squashed as it lands, with nothing after.
+  const sceneEnd = doc.settings.duration;
+  const squashStart = Math.max(0, Math.min(centre - squash / 2, sceneEnd - squash));
   const squashEnd = squashStart + squash;
   const target: Target = { kind: 'object', id: object.id };
   const tracks = doc.tracks.filter((t) => sameTarget(t.target, target) && t.stylization === 'squashStretch' && trackCluster(doc, t).action === 'scale');
@@ -90,7 +92,7 @@ export function addSquashAtContact(doc: SceneDoc, contact: ContactAt): SquashRes
   // The stretches fill what room the track has on either side, up to their length and the tops.
   const index = doc.objects.indexOf(object);
   const before = Math.max(0, squashStart - stretch, apexTime(doc, index, contact.normal, squashStart, -1, stretch), ...track.clips.filter((c) => c.start + c.duration <= squashStart + EPSILON).map((c) => c.start + c.duration));
-  const after = Math.min(squashEnd + stretch, apexTime(doc, index, contact.normal, squashEnd, 1, stretch), ...track.clips.filter((c) => c.start >= squashEnd - EPSILON).map((c) => c.start));
+  const after = Math.min(squashEnd + stretch, sceneEnd, apexTime(doc, index, contact.normal, squashEnd, 1, stretch), ...track.clips.filter((c) => c.start >= squashEnd - EPSILON).map((c) => c.start));
   const frame = 1 / fps - EPSILON;
 
   const shape = squashFrame(doc, contact, centre);

@@ -114,6 +114,7 @@ function PresetCard({ preset }: { preset: LibraryEntry }) {
         type="button"
         className="preset-card"
         aria-label={`${preset.label}: ${preset.description}`}
+        title={preset.description}
         onPointerDown={onPointerDown}
         onPointerMove={onPointerMove}
         onPointerUp={onPointerUp}
@@ -124,10 +125,7 @@ function PresetCard({ preset }: { preset: LibraryEntry }) {
         }}
       >
         <PresetIcon stylization={preset.stylization} />
-        <span className="preset-text">
-          <strong>{preset.label}</strong>
-          <small>{preset.description}</small>
-        </span>
+        <strong className="preset-text">{preset.label}</strong>
       </button>
       <div ref={ghost} className="preset-ghost" aria-hidden="true">
         <PresetIcon stylization={preset.stylization} /> {preset.label}

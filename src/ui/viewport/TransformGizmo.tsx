@@ -1,11 +1,14 @@
 // Places the selected object: three's TransformControls on a stand-in at the object's rest pose
 // (where it stands before any clip moves it). A drag previews live and is one undo step; W, E and R
-// switch between move, rotate and scale, as in three's editor and Unity.
-import { useThree } from '@react-three/fiber';
+// switch between move, rotate and scale, as in three's editor and Unity. While a clip moves or
+// turns the object away from its rest pose the gizmo hides (checked per frame, without React), so
+// it never stands in the air where the object is not drawn.
+import { useFrame, useThree } from '@react-three/fiber';
 import { useEffect, useMemo } from 'react';
 import { Object3D, type Event } from 'three';
 import { TransformControls } from 'three/examples/jsm/controls/TransformControls.js';
 import type { SceneObject, Vec3 } from '../../engine/schema';
+import { compiledSceneOf } from '../../engine/evaluate';
 import { setObjectTransform } from '../../store/object-edits';
 import { useScene } from '../../store/scene-store';
 import { useUi, type GizmoMode } from '../../store/ui-store';
@@ -76,6 +79,20 @@ export function TransformGizmo({ object }: { object: SceneObject }) {
     controls.setMode(mode);
     invalidate();
   }, [controls, mode, invalidate]);
+
+  // After the pose driver's evaluation (priority -1), before the render.
+  useFrame(() => {
+    if (controls.dragging) return;
+    const doc = useScene.getState().doc;
+    const index = doc.objects.findIndex((o) => o.id === objectId);
+    const pose = index >= 0 ? compiledSceneOf(doc).poses[index] : undefined;
+    const atRest = !pose || (pose.position.distanceToSquared(proxy.position) < 1e-8 && Math.abs(pose.quaternion.dot(proxy.quaternion)) > 1 - 1e-9);
+    const helper = controls.getHelper();
+    if (helper.visible !== atRest) {
+      helper.visible = atRest;
+      controls.enabled = atRest;
+    }
+  }, 0);
 
   // Follows the document (undo, typed fields) except while the gizmo itself is dragging.
   useEffect(() => {
