@@ -1,12 +1,17 @@
 // Ahistoric UI state: selection, timeline zoom, clipboard, collapsed rows, a status message.
-// None of it is undone, and changing it never touches the document's history.
+// None of it is undone, and changing it never touches the document's history. The view
+// preferences (the lattice checkbox, the node graph panel, the timeline's height) are kept in
+// localStorage by zustand's persist middleware, so they survive a reload.
 import { create } from 'zustand';
+import { createJSONStorage, persist } from 'zustand/middleware';
 import type { ClipboardEntry } from './edits';
 
 export const MIN_ZOOM = 20;
 /** Up to 80 px a frame at 30 fps, so a double-click can fit even a few frames' clip. */
 export const MAX_ZOOM = 2400;
 const STATUS_SECONDS = 6;
+/** The timeline pane's height (px) the splitter allows. */
+export const TIMELINE_HEIGHT = { min: 160, max: 900 } as const;
 
 /** The plane a dragged vertex or path moves on, through the point dragged (paper §4.1 vertex editing). */
 export type WorkingPlane = 'xz' | 'xy' | 'yz';
@@ -35,6 +40,9 @@ export interface UiState {
   /** Whether the node graph panel is open beside the timeline. */
   showGraph: boolean;
   setShowGraph(show: boolean): void;
+  /** The height of the timeline pane (with the node graph beside it), in CSS pixels; null until the user sets it (40 % of the window). */
+  timelineHeight: number | null;
+  setTimelineHeight(height: number): void;
   /** Selects a track: its clips, and its cluster in the node graph. */
   selectTrack(trackId: string, clipIds: string[]): void;
   /** Timeline zoom, pixels per second. */
@@ -76,7 +84,7 @@ const toggled = (list: string[], id: string) => (list.includes(id) ? list.filter
 // A clip shift-clicked into the selection becomes the active one, as in After Effects and Blender.
 const toggledToFront = (list: string[], id: string) => (list.includes(id) ? list.filter((x) => x !== id) : [id, ...list]);
 
-export const useUi = create<UiState>()((set, get) => ({
+export const useUi = create<UiState>()(persist((set, get) => ({
   selectedObjectIds: [],
   selectedClipIds: [],
   selectedGroupId: null,
@@ -84,6 +92,10 @@ export const useUi = create<UiState>()((set, get) => ({
   showGraph: false,
   setShowGraph(showGraph) {
     set({ showGraph });
+  },
+  timelineHeight: null,
+  setTimelineHeight(height) {
+    if (Number.isFinite(height)) set({ timelineHeight: Math.round(Math.min(TIMELINE_HEIGHT.max, Math.max(TIMELINE_HEIGHT.min, height))) });
   },
   selectTrack(selectedTrackId, clipIds) {
     set({ selectedTrackId, selectedClipIds: clipIds });
@@ -154,4 +166,22 @@ export const useUi = create<UiState>()((set, get) => ({
     // A status is news, not state: it fades after a while unless replaced.
     if (status !== null) setTimeout(() => get().status === status && set({ status: null }), STATUS_SECONDS * 1000);
   },
+}), {
+  name: 'sway-view',
+  version: 1,
+  // localStorage when there is one (not in Node's unit tests, nor with storage turned off).
+  storage: createJSONStorage(() => (typeof localStorage === 'undefined' ? undefined : localStorage) as Storage),
+  partialize: (state) => ({ showLattice: state.showLattice, showGraph: state.showGraph, timelineHeight: state.timelineHeight }),
+  // A hand-edited or foreign value is ignored rather than trusted.
+  merge: (kept, current) => ({ ...current, ...viewPreferences(kept) }),
 }));
+
+function viewPreferences(kept: unknown): Partial<Pick<UiState, 'showLattice' | 'showGraph' | 'timelineHeight'>> {
+  if (typeof kept !== 'object' || kept === null) return {};
+  const { showLattice, showGraph, timelineHeight } = kept as Record<string, unknown>;
+  return {
+    ...(typeof showLattice === 'boolean' ? { showLattice } : {}),
+    ...(typeof showGraph === 'boolean' ? { showGraph } : {}),
+    ...(typeof timelineHeight === 'number' && timelineHeight >= TIMELINE_HEIGHT.min && timelineHeight <= TIMELINE_HEIGHT.max ? { timelineHeight } : {}),
+  };
+}

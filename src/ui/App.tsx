@@ -13,6 +13,8 @@ import { Inspector } from './inspector/Inspector';
 import { LibraryPanel } from './library/LibraryPanel';
 import { Timeline } from './timeline/Timeline';
 import { GraphPanel } from './graph/GraphPanel';
+import { TimelineToolbar } from './timeline/TimelineToolbar';
+import { PaneSplitter } from './panels/PaneSplitter';
 import { useUi } from '../store/ui-store';
 import { watchSceneEnd } from './timeline/scene-end';
 import { watchContacts } from './collision/contact-sweeps';
@@ -21,6 +23,7 @@ import { Viewport } from './viewport/Viewport';
 export function App() {
   useSessionKeys();
   const showGraph = useUi((state) => state.showGraph);
+  const timelineHeight = useUi((state) => state.timelineHeight);
   useEffect(() => {
     const onKey = (event: KeyboardEvent) => {
       if (!(event.ctrlKey || event.metaKey) || (event.target as HTMLElement | null)?.closest('input[type="text"], textarea')) return;
@@ -54,7 +57,8 @@ export function App() {
   }, []);
 
   return (
-    <div className="app">
+    // The timeline's height is the user's (PaneSplitter), within what the window leaves the viewport.
+    <div className="app" style={timelineHeight === null ? undefined : { gridTemplateRows: `auto minmax(200px, 1fr) min(${timelineHeight}px, calc(100vh - 240px))` }}>
       <PanelBoundary name="top bar"><TopBar /></PanelBoundary>
       <main className="workspace">
         <PanelBoundary name="library"><LibraryPanel /></PanelBoundary>
@@ -65,6 +69,9 @@ export function App() {
         </div>
       </main>
       <div className={`bottom-pane${showGraph ? ' with-graph' : ''}`}>
+        <PaneSplitter />
+        {/* Across the timeline and the node graph, so that it keeps to one row with the graph open. */}
+        <PanelBoundary name="timeline toolbar"><TimelineToolbar /></PanelBoundary>
         <PanelBoundary name="timeline"><Timeline /></PanelBoundary>
         {showGraph && <PanelBoundary name="node graph"><GraphPanel /></PanelBoundary>}
       </div>

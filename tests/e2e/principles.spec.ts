@@ -65,7 +65,7 @@ test('the duck demo: anticipation bends it back before the dash, follow through 
   expect(dashing.minX).toBeGreaterThan(rest.minX + 20); // it has left
 });
 
-test('anticipation’s Action switches to Scale in the inspector; its clip keeps its timing and swells the duck', async ({ page }) => {
+test('anticipation’s Action switches to Scale in the inspector; its clip keeps its timing and the duck crouches', async ({ page }) => {
   await openApp(page);
   await page.getByRole('button', { name: 'Scene ▾' }).click();
   await page.getByRole('menuitem', { name: /Duck dash/ }).click();
@@ -76,14 +76,17 @@ test('anticipation’s Action switches to Scale in the inspector; its clip keeps
   await expect(inspector.getByText('Anticipation (Scale) parameters')).toBeVisible();
   await expect(inspector.getByLabel('Start', { exact: true })).toHaveValue('0.2');
   await expect(inspector.getByLabel('Duration', { exact: true })).toHaveValue('1.1');
-  await expect(inspector.getByLabel('End Scale X')).toHaveValue('1.25');
+  await expect(inspector.getByLabel('End Scale Y')).toHaveValue('0.75');
 
   await setTime(page, 0);
   await waitForColour(page, 'yellow');
   const rest = await findColour(page, 'yellow');
   await setTime(page, 1.1);
-  const swollen = await findColour(page, 'yellow');
-  expect(swollen.count).toBeGreaterThan(rest.count * 1.2);
+  // Crouched: lower and wider, its feet where they were.
+  const crouched = await findColour(page, 'yellow');
+  expect(crouched.maxY - crouched.minY).toBeLessThan(0.85 * (rest.maxY - rest.minY));
+  expect(crouched.maxX - crouched.minX).toBeGreaterThan(1.05 * (rest.maxX - rest.minX));
+  expect(Math.abs(crouched.maxY - rest.maxY)).toBeLessThan(4);
 
   await page.getByRole('button', { name: 'Undo' }).click();
   await expect(inspector.getByText('Anticipation parameters')).toBeVisible();

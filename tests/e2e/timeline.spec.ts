@@ -37,20 +37,20 @@ test('drag the Scale preset onto the ball, move it, trim it, undo twice; scrubbi
   // At 1.5 s the clip has ended at End Scale 1.5: the ball covers about 1.5² as many pixels.
   expect(grown.count / plain.count).toBeGreaterThan(1.8);
 
-  // Move it half a second later by dragging its body.
+  // Move it 0.6 s later by dragging its body (to 1.1–2.1 s: no clip edge or contact near to snap to).
   const body = await centre(clip);
-  await drag(page, body, { x: body.x + 0.5 * zoom, y: body.y });
-  await expect(page.getByLabel('Start', { exact: true })).toHaveValue('1');
+  await drag(page, body, { x: body.x + 0.6 * zoom, y: body.y });
+  await expect(page.getByLabel('Start', { exact: true })).toHaveValue('1.1');
   const moved = await findColour(page, 'red');
-  expect(moved.count).toBeLessThan(grown.count * 0.85); // halfway through the clip now
+  expect(moved.count).toBeLessThan(grown.count * 0.85); // 40 % of the way through the clip now
 
-  // Trim its end out to 3 s: at 1.5 s it is only a quarter of the way in.
+  // Trim its end out to 3 s: at 1.5 s it is only a fifth of the way in.
   const { box } = await centre(clip);
   await drag(page, { x: box.x + box.width - 0.5, y: box.y + box.height / 2 }, { x: left + 3 * zoom, y: box.y + box.height / 2 });
-  await expect(page.getByLabel('Duration', { exact: true })).toHaveValue('2');
+  await expect(page.getByLabel('Duration', { exact: true })).toHaveValue('1.9');
   const trimmed = await findColour(page, 'red');
   expect(trimmed.count).toBeLessThan(moved.count * 0.9);
-  expect((await clip.boundingBox())!.width).toBeCloseTo(2 * zoom, -1);
+  expect((await clip.boundingBox())!.width).toBeCloseTo(1.9 * zoom, -1);
 
   // Undo twice: the trim, then the move. The clip and the picture are as right after the drop.
   await page.getByRole('button', { name: 'Undo' }).click();

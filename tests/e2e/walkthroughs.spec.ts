@@ -101,6 +101,9 @@ test('ball: falls, squashes on landing, stretches on the rebound, bounces twice 
   await setTime(page, Math.round((contacts[0]! / 2) * 30) / 30);
   const apex = await findColour(page, 'red');
   const restAspect = aspect(apex);
+  // Round: nothing red beside it (the gizmo, whose X arrow is red, hides while the path moves the ball).
+  expect(restAspect).toBeGreaterThan(0.8);
+  expect(restAspect).toBeLessThan(1.25);
   // Squashed at each contact: wider than tall, at the middle of each squash clip.
   const squashes = await groupOf(page, 'Ball').getByRole('button', { name: 'Squash »' }).evaluateAll((clips) => clips.map((c) => c.getAttribute('title') ?? ''));
   expect(squashes).toHaveLength(4);

@@ -118,8 +118,11 @@ describe('anticipation (paper §4.2.3, Figure 3e: pull back, hold, release)', ()
     const t = scaled.tracks[0]!;
     expect(trackCluster(scaled, t).action).toBe('scale');
     expect([t.clips[0]!.start, t.clips[0]!.duration, t.clips[0]!.id]).toEqual([1, 1, 'a1']);
-    expect(t.clips[0]!.params).toMatchObject({ endScale: [1.25, 1.25, 1.25] });
-    expect(topShift(scaled, 1.8)[1]).toBeGreaterThan(0.05); // swells
+    // A crouch: squashed down about its bottom (which stays on the floor), wider, its volume kept.
+    expect(t.clips[0]!.params).toMatchObject({ endScale: [1.15, 0.75, 1.15], scaleCenter: 'bottomCenter' });
+    const [sx, sy, sz] = t.clips[0]!.params.endScale as number[];
+    expect(sx! * sy! * sz!).toBeCloseTo(1, 1);
+    expect(topShift(scaled, 1.8)[1]).toBeLessThan(-0.05); // crouches
     expect(topShift(scaled, 2)[1]).toBeCloseTo(0, 9); // and lets go
 
     const turned = setTrackAction(scaled, 'a', 'rotate');

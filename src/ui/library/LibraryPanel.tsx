@@ -125,7 +125,15 @@ function PresetCard({ preset }: { preset: LibraryEntry }) {
         }}
       >
         <PresetIcon stylization={preset.stylization} />
-        <strong className="preset-text">{preset.label}</strong>
+        {/* A preset is one line (its description is the tooltip); a stylization of the user's says what it is and where it runs. */}
+        {preset.graphId ? (
+          <span className="preset-text">
+            <strong>{preset.label}</strong>
+            <small>{preset.description}</small>
+          </span>
+        ) : (
+          <strong className="preset-text">{preset.label}</strong>
+        )}
       </button>
       <div ref={ghost} className="preset-ghost" aria-hidden="true">
         <PresetIcon stylization={preset.stylization} /> {preset.label}

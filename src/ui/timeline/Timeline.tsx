@@ -10,7 +10,6 @@ import { ContactMarkers } from './ContactMarkers';
 import { Playhead } from './Playhead';
 import { RowHeader } from './RowHeader';
 import { timelineRows } from './rows';
-import { TimelineToolbar } from './TimelineToolbar';
 import { TimeRuler } from './TimeRuler';
 import { inWindow, useTimeWindow } from './time-window';
 import { TrackLane } from './TrackLane';
@@ -101,7 +100,6 @@ export function Timeline() {
   const width = HEADER_WIDTH + shownSeconds * zoom;
   return (
     <section className="timeline" aria-label="Timeline">
-      <TimelineToolbar />
       <div
         className="tl-body"
         ref={body}

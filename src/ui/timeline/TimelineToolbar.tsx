@@ -18,9 +18,9 @@ function DurationField() {
     useScene.getState().apply((doc) => setSceneDuration(doc, seconds), 'change scene duration');
   });
   return (
-    <label className="duration-field">
-      Scene duration
-      <input size={5} {...inputProps} />
+    <label className="duration-field" title="Scene duration">
+      Length
+      <input size={4} aria-label="Scene duration" {...inputProps} />
       s
       {error && <span role="alert" className="field-error">{error}</span>}
     </label>
@@ -54,12 +54,13 @@ export function TimelineToolbar() {
       <button type="button" disabled={!canPaste} onClick={pasteClipsAtPlayhead} title="Paste at the playhead (Ctrl+V)">Paste</button>
       <button type="button" disabled={!hasClips} onClick={deleteSelectedClips} title="Delete (Del)">Delete</button>
       <button type="button" disabled={!canGroup} onClick={groupSelectedObjects} title="Group the selected objects (shift-click to select several)">Group</button>
-      <span className="tl-status" role="status" aria-live="polite">{status}</span>
-      <label className="zoom">
-        Zoom
+      {/* Cut to the room it has: its whole text is the tooltip (and is read out in full). */}
+      <span className="tl-status" role="status" aria-live="polite" title={status || undefined}>{status}</span>
+      <label className="zoom" title="Zoom (Ctrl + wheel on the timeline)">
         {/* Logarithmic, so each step of the slider zooms by the same factor. */}
         <input
           type="range"
+          aria-label="Zoom"
           min={Math.log(MIN_ZOOM)}
           max={Math.log(MAX_ZOOM)}
           step={0.01}

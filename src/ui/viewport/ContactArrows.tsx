@@ -44,7 +44,10 @@ function makeArrows() {
 export function ContactArrows({ readout }: { readout: RefObject<HTMLDivElement | null> }) {
   const { root, arrows, dispose } = useMemo(makeArrows, []);
   useEffect(() => dispose, [dispose]);
-  const shown = useMemo((): { signature: number; focus: ContactsState['hovered']; marker: ContactMarker | undefined } => ({ signature: -1, focus: null, marker: undefined }), []);
+  const shown = useMemo(
+    (): { signature: number; objects: readonly unknown[] | null; focus: ContactsState['hovered']; marker: ContactMarker | undefined } => ({ signature: -1, objects: null, focus: null, marker: undefined }),
+    [],
+  );
   // The viewport draws on demand: hovering or selecting a marker asks for a frame. The marker in
   // focus is looked up here, when it changes, not in every frame.
   const invalidate = useThree((state) => state.invalidate);
@@ -72,8 +75,10 @@ export function ContactArrows({ readout }: { readout: RefObject<HTMLDivElement |
       arrow.quaternion.setFromUnitVectors(up, direction);
     }
     for (let i = 0; i < MAX_SHOWN; i++) arrows[i]!.visible = i < drawn;
-    if (signature !== shown.signature && readout.current) {
+    // Rewritten when the pairs change, or the objects they name (another scene opened, a rename).
+    if ((signature !== shown.signature || objects !== shown.objects) && readout.current) {
       shown.signature = signature;
+      shown.objects = objects;
       const names: string[] = [];
       for (let i = 0; i < count; i++) {
         const contact = liveContacts.contact(i);

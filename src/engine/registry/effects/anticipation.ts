@@ -1,7 +1,8 @@
 // paper §4.2.3 and §5.2, Figures 3e and 8d: anticipation, "pulling on a spring, holding it there
 // for a bit before releasing it". By default a Bend Deformation node bends the object backwards
-// (a stationary follow through); its Action can be switched to Scale (a balloon swelling before it
-// lets the air out) or Rotate (a wind-up before a turn). Whatever the Action, the curve pulls back
+// (a stationary follow through); its Action can be switched to Scale (a crouch before a jump:
+// squashed down about its bottom, wider as it gets lower, so its volume is kept) or Rotate (a
+// wind-up before a turn). Whatever the Action, the curve pulls back
 // over the first three quarters of the clip (eased by the clip's Easing), holds, and releases at
 // the end, so the motion that follows starts from rest.
 import { z } from 'zod';
@@ -31,7 +32,8 @@ export const anticipationEffect = defineEffect({
   action: 'bend',
   actions: ['bend', 'scale', 'rotate'],
   params: z.object({}),
-  defaults: { bendCenter: 'bottomCenter', bendDirection: '-X', bendFactor: 0.35, endScale: [1.25, 1.25, 1.25], endRotation: [0, -30, 0] },
+  // 1.15 × 0.75 × 1.15 ≈ 0.99: the crouch keeps the volume.
+  defaults: { bendCenter: 'bottomCenter', bendDirection: '-X', bendFactor: 0.35, endScale: [1.15, 0.75, 1.15], scaleCenter: 'bottomCenter', endRotation: [0, -30, 0] },
   fields: [],
   help: 'Pulls back over the first three quarters of the clip, holds, and releases at its end. Put it just before the move it prepares.',
   curve: anticipationCurve,
