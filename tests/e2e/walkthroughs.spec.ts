@@ -34,12 +34,13 @@ class Operations {
     this.count++;
   }
 
-  /** Drags from the middle of `from` to (x, y). */
-  async drag(from: Locator, to: { x: number; y: number }): Promise<void> {
+  /** Drags from the middle of `from` to (x, y); `before` runs there, before the release. */
+  async drag(from: Locator, to: { x: number; y: number }, before?: () => Promise<void>): Promise<void> {
     const box = (await from.boundingBox())!;
     await this.page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
     await this.page.mouse.down();
     await this.page.mouse.move(to.x, to.y, { steps: 12 });
+    await before?.();
     await this.page.mouse.up();
     this.count++;
   }
@@ -185,7 +186,9 @@ test('duck dash: anticipates, dashes, follows through, leaves a trail', async ({
   await ops.drag(preset(page, 'Motion Path'), await onRow(page, 'Duck', 1));
   await ops.select(inspector(page).getByLabel('Easing', { exact: true }), 'Slow-out');
   await ops.type(inspector(page).getByLabel('Start Speed', { exact: true }), '4');
-  await ops.drag(preset(page, 'Follow Through'), await onRow(page, 'Duck', 2));
+  // While it is dragged, a ghost clip shows where it will land: over the motion path clip.
+  await ops.drag(preset(page, 'Follow Through'), await onRow(page, 'Duck', 2), () => expect(page.getByTestId('drop-preview')).toHaveText('Follow Through 1.00 s–4.00 s'));
+  await expect(page.getByTestId('drop-preview')).toHaveCount(0);
   await ops.drag(preset(page, 'Staging'), await onRow(page, 'Duck', 2));
   console.log(`walkthrough dash: ${ops.count} operations`);
   expect(ops.count).toBeLessThanOrEqual(10);
