@@ -40,6 +40,9 @@ export interface UiState {
   /** Whether the node graph panel is open beside the timeline. */
   showGraph: boolean;
   setShowGraph(show: boolean): void;
+  /** The timeline's one tab stop: the clip Tab reaches (a roving tabindex; null before there are clips). */
+  timelineFocus: string | null;
+  setTimelineFocus(clipId: string | null): void;
   /** The height of the timeline pane (with the node graph beside it), in CSS pixels; null until the user sets it (40 % of the window). */
   timelineHeight: number | null;
   setTimelineHeight(height: number): void;
@@ -92,6 +95,10 @@ export const useUi = create<UiState>()(persist((set, get) => ({
   showGraph: false,
   setShowGraph(showGraph) {
     set({ showGraph });
+  },
+  timelineFocus: null,
+  setTimelineFocus(timelineFocus) {
+    if (get().timelineFocus !== timelineFocus) set({ timelineFocus });
   },
   timelineHeight: null,
   setTimelineHeight(height) {

@@ -159,13 +159,13 @@ test('select with shift-click and marquee; copy, paste at the playhead, duplicat
   await page.keyboard.press('Control+c');
   await setTime(page, 3);
   await page.keyboard.press('Control+v');
-  await expect(page.getByRole('button', { name: /^Bend [»«]$/ })).toHaveCount(4);
+  await expect(page.getByRole('button', { name: /^Bend [»«],/ })).toHaveCount(4);
   const { left, zoom } = await laneGeometry(page);
-  const pasted = (await page.getByRole('button', { name: /^Bend [»«]$/ }).nth(2).boundingBox())!;
+  const pasted = (await page.getByRole('button', { name: /^Bend [»«],/ }).nth(2).boundingBox())!;
   expect(pasted.x).toBeCloseTo(left + 3 * zoom, 0);
 
   await page.keyboard.press('Delete');
-  await expect(page.getByRole('button', { name: /^Bend [»«]$/ })).toHaveCount(2);
+  await expect(page.getByRole('button', { name: /^Bend [»«],/ })).toHaveCount(2);
 
   // Marquee: drag across empty lane space over both bend clips.
   const track = await centre(page.locator('.track-row', { has: forward }).locator('[data-lane]'));
@@ -179,9 +179,9 @@ test('select with shift-click and marquee; copy, paste at the playhead, duplicat
   await expect(page.getByRole('button', { name: 'Bend «' })).toHaveCount(1);
   await expect(page.getByRole('button', { name: 'Bend »' })).toHaveCount(1);
   await page.keyboard.press('Control+d');
-  await expect(page.getByRole('button', { name: /^Bend [»«]$/ })).toHaveCount(4);
+  await expect(page.getByRole('button', { name: /^Bend [»«],/ })).toHaveCount(4);
   await page.keyboard.press('Control+z');
-  await expect(page.getByRole('button', { name: /^Bend [»«]$/ })).toHaveCount(2);
+  await expect(page.getByRole('button', { name: /^Bend [»«],/ })).toHaveCount(2);
 });
 
 test('zoom with ctrl+wheel, transport buttons and the scene duration field', async ({ page }) => {

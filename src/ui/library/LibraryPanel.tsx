@@ -118,6 +118,8 @@ function PresetCard({ preset }: { preset: LibraryEntry }) {
         onPointerDown={onPointerDown}
         onPointerMove={onPointerMove}
         onPointerUp={onPointerUp}
+        // Enter or Space (a click with no pointer): added to the selected object at the playhead.
+        onClick={(event) => event.detail === 0 && addToSelection(preset)}
         onPointerCancel={() => {
           if (drag.current) highlight(null);
           drag.current = null;

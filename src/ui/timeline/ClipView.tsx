@@ -1,6 +1,11 @@
 // One clip on a track lane: click to select (shift adds), drag the body to move (across tracks
 // of the same stylization too), drag an edge to trim. Snaps unless Alt is held. A drag previews
 // live and is one undo step; a drop that would overlap is refused and shown in red.
+// By keyboard (issue 24): the timeline is one tab stop (a roving tabindex over its clips); with a
+// clip focused, ← / → move it by a frame (Shift: a second), Alt + ← / → trim its start, Alt +
+// Shift + ← / → its end, ↑ / ↓ go to the nearest clip on the track above or below, Ctrl + ← / →
+// to the one before or after on its track, Enter selects it (the inspector shows it), Delete
+// removes it. The status line says what each key did.
 import { memo, useRef, useState, type PointerEvent as ReactPointerEvent } from 'react';
 import { effectModule } from '../../engine/registry';
 import { clipInactiveReason } from '../../engine/requirements';
@@ -13,6 +18,8 @@ import { snapCandidates, snapSpan, snapTime } from '../../store/snap';
 import { useUi } from '../../store/ui-store';
 import { SNAP_PX, TRIM_HANDLE_PX } from './geometry';
 import { fitTimeline } from './zoom';
+import { clipKeyEdit } from '../../store/clip-keys';
+import { targetName } from './rows';
 import { clipCurveLine } from './clip-curve-line';
 
 type Mode = 'move' | 'trim-start' | 'trim-end';
@@ -113,11 +120,37 @@ export const ClipView = memo(function ClipView({ track, trackName, clip, zoom, s
     else useScene.getState().cancelGesture();
   };
 
-  const onKeyDown = (event: React.KeyboardEvent) => {
-    if (event.key === 'Escape' && drag.current) finish(false);
+  const onKeyDown = (event: React.KeyboardEvent<HTMLDivElement>) => {
+    if (event.key === 'Escape' && drag.current) return finish(false);
+    if (drag.current) return;
+    const ctrl = event.ctrlKey || event.metaKey;
+    const handled = (() => {
+      if ((event.key === 'ArrowLeft' || event.key === 'ArrowRight') && ctrl) return focusAlongTrack(event.currentTarget, event.key === 'ArrowLeft' ? -1 : 1);
+      if (event.key === 'ArrowLeft' || event.key === 'ArrowRight') {
+        const result = clipKeyEdit(useScene.getState().doc, clip.id, event.key, { shift: event.shiftKey, alt: event.altKey }, clipLabel(track, clip, trackName));
+        if (!result) return false;
+        if (result.doc !== useScene.getState().doc) useScene.getState().apply(() => result.doc, result.label);
+        useUi.getState().setStatus(result.message);
+        return true;
+      }
+      if (event.key === 'ArrowUp' || event.key === 'ArrowDown') return focusAcrossTracks(event.currentTarget, event.key === 'ArrowUp' ? -1 : 1);
+      if (event.key === 'Enter') {
+        useUi.getState().selectClips([clip.id]);
+        return true;
+      }
+      // Delete: the focused clip, whatever was selected before (the shortcut deletes the selection).
+      if ((event.key === 'Delete' || event.key === 'Backspace') && !useUi.getState().selectedClipIds.includes(clip.id)) useUi.getState().selectClips([clip.id]);
+      return false;
+    })();
+    if (handled) {
+      event.preventDefault();
+      event.stopPropagation();
+    }
   };
 
   const label = clipLabel(track, clip, trackName);
+  const tabStop = useUi((state) => state.timelineFocus === clip.id);
+  const targetLabel = useScene((state) => targetName(state.doc, track.target));
   const curveLine = useScene((state) => clipCurveLine(state.doc, track, clip));
   // A clip that cannot act (an arc with no motion path under it) is drawn faded, and says why.
   const inactive = useScene((state) => clipInactiveReason(state.doc, track, clip));
@@ -126,8 +159,9 @@ export const ClipView = memo(function ClipView({ track, trackName, clip, zoom, s
     <>
       <div
         role="button"
-        tabIndex={0}
-        aria-label={label}
+        tabIndex={tabStop ? 0 : -1}
+        onFocus={() => useUi.getState().setTimelineFocus(clip.id)}
+        aria-label={`${label}, ${targetLabel}, ${clip.start.toFixed(2)} to ${(clip.start + clip.duration).toFixed(2)} s`}
         aria-pressed={selected}
         data-clip-id={clip.id}
         className={`clip clip-${track.stylization}${selected ? ' selected' : ''}${track.muted ? ' muted' : ''}${inactive ? ' inactive' : ''}${width < TINY_PX ? ' tiny' : ''}`}
@@ -152,3 +186,34 @@ export const ClipView = memo(function ClipView({ track, trackName, clip, zoom, s
     </>
   );
 });
+
+/** The clips of the timeline's track rows, row by row (document order). */
+function clipRows(from: HTMLElement): HTMLElement[][] {
+  const root = from.closest('.tl-body') ?? document;
+  return [...root.querySelectorAll<HTMLElement>('[data-track-id]')].map((row) => [...row.querySelectorAll<HTMLElement>('[data-clip-id]')]).filter((row) => row.length > 0);
+}
+
+const centreOf = (element: HTMLElement) => {
+  const box = element.getBoundingClientRect();
+  return box.left + box.width / 2;
+};
+
+/** Focuses the clip before or after this one on its track; false when there is none. */
+function focusAlongTrack(from: HTMLElement, direction: -1 | 1): boolean {
+  const row = clipRows(from).find((clips) => clips.includes(from));
+  const sorted = row ? [...row].sort((a, b) => centreOf(a) - centreOf(b)) : [];
+  const next = sorted[sorted.indexOf(from) + direction];
+  next?.focus();
+  return true;
+}
+
+/** Focuses the clip nearest in time on the next track with clips above or below; false when there is none. */
+function focusAcrossTracks(from: HTMLElement, direction: -1 | 1): boolean {
+  const rows = clipRows(from);
+  const index = rows.findIndex((clips) => clips.includes(from));
+  const row = rows[index + direction];
+  if (!row) return true;
+  const x = centreOf(from);
+  row.reduce((best, clip) => (Math.abs(centreOf(clip) - x) < Math.abs(centreOf(best) - x) ? clip : best)).focus();
+  return true;
+}

@@ -73,6 +73,13 @@ export function Timeline() {
     body.current.scrollLeft = scrollLeft;
     useUi.setState({ zoomAnchor: null });
   }, [zoom, zoomAnchor]);
+  // The timeline's one tab stop (ClipView): kept on a clip that is drawn, else the first one.
+  useEffect(() => {
+    const root = body.current;
+    const { timelineFocus, setTimelineFocus } = useUi.getState();
+    if (!root || (timelineFocus && root.querySelector(`[data-clip-id="${CSS.escape(timelineFocus)}"]`))) return;
+    setTimelineFocus(root.querySelector<HTMLElement>('[data-clip-id]')?.dataset.clipId ?? null);
+  }, [tracks, zoom]);
   // After the zoom anchor's scroll, so the window is where the view now is.
   const timeWindow = useTimeWindow(body, zoom);
 
