@@ -74,7 +74,7 @@ export function TopBar() {
   const input = useRef<HTMLInputElement>(null);
   return (
     <header className="top-bar">
-      <span className="brand">Sway</span>
+      <h1 className="brand">Sway</h1>
       <SceneName />
       <span className="spacer" />
       <button type="button" onClick={undoStep} disabled={!canUndo} title="Undo (Ctrl+Z)">Undo</button>
