@@ -176,12 +176,14 @@ export const useUi = create<UiState>()(persist((set, get) => ({
 }), {
   name: 'sway-view',
   version: 1,
-  // localStorage when there is one (not in Node's unit tests, nor with storage turned off).
-  storage: createJSONStorage(() => (typeof localStorage === 'undefined' ? undefined : localStorage) as Storage),
+  // localStorage when there is one (not in Node's unit tests): without it, kept for the session only.
+  storage: createJSONStorage(() => (typeof localStorage === 'undefined' ? NO_STORAGE : localStorage)),
   partialize: (state) => ({ showLattice: state.showLattice, showGraph: state.showGraph, timelineHeight: state.timelineHeight }),
   // A hand-edited or foreign value is ignored rather than trusted.
   merge: (kept, current) => ({ ...current, ...viewPreferences(kept) }),
 }));
+
+const NO_STORAGE = { getItem: () => null, setItem: () => {}, removeItem: () => {} };
 
 function viewPreferences(kept: unknown): Partial<Pick<UiState, 'showLattice' | 'showGraph' | 'timelineHeight'>> {
   if (typeof kept !== 'object' || kept === null) return {};
