@@ -245,21 +245,32 @@ report('collision sweep stress', measure([() => contactMarkers(collisionDoc)], 1
 const liveWorld = new CollisionWorld();
 const collisionTime = frameTime(collisionDoc);
 report('collision frame stress', measure([(i) => liveWorld.stepAt(collisionDoc, collisionTime(i))], 20, 40, 60)[0]!);
-/** Heap growth of the live check over 10,000 frames after a warm-up (times boxed up front, in a tagged array, so passing one allocates nothing). */
-function collisionFrameGrowth(world: CollisionWorld, doc: SceneDoc, frames = 10_000): number {
+/**
+ * Heap growth of `step` over 10,000 frames of `doc`, after a warm-up of as many and a collection
+ * (times boxed up front, in a tagged array, so passing one allocates nothing). The warm-up is that
+ * long, and runs the loop in ten calls, so that V8 has optimised every function of the live check
+ * (again after the deopts a first contact or a first clamped lattice brings) and the loop itself:
+ * after 3,000 frames in one call, compiling them (some 170 KB of code) still fell in the measurement.
+ */
+function frameGrowth(doc: SceneDoc, step: (t: number) => void, frames = 10_000): number {
   const gc = (globalThis as { gc?: () => void }).gc;
   if (!gc) throw new Error('run the bench with node --expose-gc (npm run bench does)');
   const times: unknown[] = [null];
   for (let f = 0; f < doc.settings.duration * doc.settings.fps; f++) times.push(f / doc.settings.fps);
   times.shift();
   const run = (count: number) => {
-    for (let i = 0; i < count; i++) world.stepAt(doc, times[i % times.length] as number);
+    for (let i = 0; i < count; i++) step(times[i % times.length] as number);
   };
-  run(3000);
+  for (let call = 0; call < 10; call++) run(frames / 10);
   gc();
   const before = process.memoryUsage().heapUsed;
   run(frames);
   return process.memoryUsage().heapUsed - before;
 }
-const collisionGrowth = collisionFrameGrowth(liveWorld, collisionDoc);
+const collisionGrowth = frameGrowth(collisionDoc, (t) => liveWorld.stepAt(collisionDoc, t));
 console.log(`# collisions: ${demoMarkers.length} markers on the demo, ${stressMarkers.length} on the stress scene; collision frame stress heap growth ${collisionGrowth} bytes over 10000 frames`);
+// The live check's own allocations: its growth less that of evaluate alone, measured the same way
+// over the same frames (which holds the harness's too), after it for the same reason as evaluate's harness.
+const collisionEvaluate = frameGrowth(collisionDoc, (t) => evaluate(collisionDoc, t));
+const collisionBytes = Math.max(0, collisionGrowth - collisionEvaluate);
+console.log(`collision frame stress heap growth: ${collisionBytes} bytes over 10000 frames (${(collisionBytes / 10_000).toFixed(2)} per frame; evaluate's ${collisionEvaluate} bytes over the same frames subtracted)`);

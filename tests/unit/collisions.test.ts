@@ -8,14 +8,16 @@ import { contactBetween, contactGap, type ContactGeometry } from '../../src/engi
 import { boxProxy, proxyMesh, type ProxyMesh } from '../../src/engine/collision/proxy';
 import { contactMarkers } from '../../src/engine/collision/sweep';
 import { CollisionWorld } from '../../src/engine/collision/world';
-import { LATTICE_FLOATS } from '../../src/engine/ffd';
+import { LatticeDeformer } from '../../src/engine/collision/lattice-deformer';
+import { deformVertex, LATTICE_FLOATS, restCoordinate, type LatticeBox } from '../../src/engine/ffd';
+import { objectBox } from '../../src/engine/model-box';
 import type { Pose } from '../../src/engine/pose';
 import { mulberry32, uniform, type Random } from './helpers/random';
 import { linearClip, object, rawScene, restore, track } from './helpers/scene';
 
 function sphereProxy(radius: number): ProxyMesh {
   const sphere = new SphereGeometry(radius, 8, 6);
-  return { positions: Float32Array.from(sphere.getAttribute('position').array), indices: Uint16Array.from(sphere.index!.array) };
+  return { positions: Float32Array.from(sphere.getAttribute('position').array), normals: Float32Array.from(sphere.getAttribute('normal').array), indices: Uint16Array.from(sphere.index!.array) };
 }
 
 function pose(position: Vector3, quaternion: Quaternion, scale: number): Pose {
@@ -30,15 +32,11 @@ function randomPose(random: Random): Pose {
 
 /** Every triangle of a collider in world space. */
 function worldTriangles(collider: Collider): ExtendedTriangle[] {
-  const position = collider.geometry.getAttribute('position');
-  const index = collider.geometry.index!.array;
+  collider.prepare();
   const triangles: ExtendedTriangle[] = [];
-  for (let t = 0; t < index.length; t += 3) {
+  for (let t = 0; t < collider.triangleCount; t++) {
     const triangle = new ExtendedTriangle();
-    triangle.setFromAttributeAndIndices(position, index[t]!, index[t + 1]!, index[t + 2]!);
-    triangle.a.applyMatrix4(collider.matrix);
-    triangle.b.applyMatrix4(collider.matrix);
-    triangle.c.applyMatrix4(collider.matrix);
+    collider.worldTriangle(t, triangle);
     triangle.needsUpdate = true;
     triangles.push(triangle);
   }
@@ -79,7 +77,6 @@ describe('the narrow phase agrees with a brute-force triangle test', () => {
         const expected = oracle.intersects || oracle.distance <= contactGap(a, b) + 1e-6;
         if (Math.abs(oracle.distance - contactGap(a, b)) > 1e-4) expect(touches, `pose ${n}`).toBe(expected);
         if (touches) expect(found.penetrating, `pose ${n}`).toBe(oracle.intersects);
-        expect(a.bvh.intersectsGeometry(b.geometry, a.inverse.clone().multiply(b.matrix)), `pose ${n}`).toBe(oracle.intersects);
         if (expected) touching++;
         else clear++;
       }
@@ -112,6 +109,51 @@ describe('the narrow phase agrees with a brute-force triangle test', () => {
 
 describe('colliders follow the lattice', () => {
   const ballBox = { min: [-0.5, -0.5, -0.5], max: [0.5, 0.5, 0.5] } as const;
+
+  it('seed 41: the lattice deformer moves points and their normals as deformVertex (the FFD reference) does, inside the box and out', () => {
+    const random = mulberry32(41);
+    for (let n = 0; n < 20; n++) {
+      const box: LatticeBox = { min: [uniform(random, -2, 0), uniform(random, -2, 0), uniform(random, -2, 0)], max: [uniform(random, 0.1, 2), uniform(random, 0.1, 2), uniform(random, 0.1, 2)] };
+      const rest = Float64Array.from({ length: 3 * 40 }, (_, i) => uniform(random, box.min[i % 3]! - 0.2, box.max[i % 3]! + 0.2));
+      const normals = new Float64Array(rest.length);
+      for (let v = 0; v < rest.length; v += 3) new Vector3(uniform(random, -1, 1), uniform(random, -1, 1), uniform(random, -1, 1)).normalize().toArray(normals, v);
+      const lattice = Float64Array.from({ length: LATTICE_FLOATS }, () => uniform(random, -0.4, 0.4));
+      const deformer = new LatticeDeformer(box, rest);
+      const fast = new Float64Array(rest.length), reference = new Float64Array(rest.length);
+      const fastNormals = new Float64Array(rest.length), referenceNormals = new Float64Array(rest.length);
+      deformer.deform(lattice, fast);
+      for (let v = 0; v < rest.length; v += 3) {
+        deformer.deformNormal(lattice, v / 3, normals, fastNormals);
+        deformVertex(box, lattice, rest[v]!, rest[v + 1]!, rest[v + 2]!, reference, v, normals[v], normals[v + 1], normals[v + 2], referenceNormals, v);
+      }
+      fast.forEach((value, i) => expect(value).toBeCloseTo(reference[i]!, 12));
+      fastNormals.forEach((value, i) => expect(value).toBeCloseTo(referenceNormals[i]!, 12));
+    }
+  });
+
+  it('seed 42: a collider’s bounds, found from its lattice alone, hold its deformed proxy (clamped lattices too)', () => {
+    const random = mulberry32(42);
+    let clamped = 0;
+    for (const model of ['ball', 'torus', 'fish', 'box', 'floor']) {
+      const box = objectBox({ model, custom: undefined });
+      const collider = new Collider(0, model, box, proxyMesh({ model, custom: undefined }));
+      for (let n = 0; n < 30; n++) {
+        const deformed = randomPose(random);
+        // Random lattices, and every other one flattening the model onto a plane (clamped).
+        const size = Math.max(...box.max.map((v, i) => v - box.min[i]!));
+        for (let i = 0; i < LATTICE_FLOATS; i++) deformed.lattice[i] = uniform(random, -0.3, 0.3) * size;
+        if (n % 2) {
+          const axis = n % 3, squash = uniform(random, 0.99, 1);
+          for (let p = 0; p < 64; p++) deformed.lattice[3 * p + axis] = -squash * (restCoordinate(box, p, axis) - (box.min[axis]! + box.max[axis]!) / 2);
+        }
+        collider.update(deformed);
+        const bounds = collider.bounds.clone().expandByScalar(1e-9);
+        expect(bounds.containsBox(collider.worldBox), `${model}, pose ${n}`).toBe(true);
+        if (collider.latticeShare < 1) clamped++;
+      }
+    }
+    expect(clamped).toBeGreaterThan(20);
+  });
 
   it('an unmoved, undeformed collider is not updated again', () => {
     const ball = new Collider(0, 'ball', ballBox, proxyMesh({ model: 'ball', custom: undefined }));

@@ -1,15 +1,16 @@
-// A scene's colliders and the contacts between them at one time. Broad phase: world boxes swept
-// along x (sort and sweep; the order barely changes from frame to frame, so an insertion sort);
-// narrow phase (narrow-phase.ts) only for pairs whose boxes, widened by the contact gap, overlap,
-// and only when one of the two changed since the pair was last tested. Steady-state frames
-// allocate nothing of their own (three-mesh-bvh's refit and queries make a few small objects).
+// A scene's colliders and the contacts between them at one time. Broad phase: the colliders'
+// bounds (which hold their proxies however their lattices deform them) swept along x (sort and
+// sweep; the order barely changes from frame to frame, so an insertion sort); narrow phase
+// (narrow-phase.ts) only for pairs whose bounds, widened by the contact gap, overlap, and only
+// when one of the two changed since the pair was last tested. So only those colliders are deformed
+// and placed in a frame. Steady-state frames allocate nothing.
 import { Vector3 } from 'three';
 import { compiledSceneOf, evaluate } from '../evaluate';
 import { objectBox } from '../model-box';
 import type { Pose } from '../pose';
 import type { SceneDoc, SceneObject } from '../schema';
 import { Collider } from './collider';
-import { contactBetween, contactReach, maxContactReach, type ContactGeometry } from './narrow-phase';
+import { CONTACT_GAP_SHARE, contactBetween, FrameTiming, type ContactGeometry } from './narrow-phase';
 import { proxyMesh } from './proxy';
 
 export interface Contact extends ContactGeometry {
@@ -35,11 +36,16 @@ export class CollisionWorld {
   private readonly pool: Contact[] = [];
   private count = 0;
   private objects: readonly SceneObject[] = [];
+  private readonly timing = new FrameTiming();
   private objectCount = 0;
 
   /** Builds colliders for a document's objects, keeping those whose object is unchanged. */
   sync(doc: SceneDoc): void {
-    if (doc.objects === this.objects) return;
+    // Apart from rebuild: a function with closures allocates their context on every call, returned early or not.
+    if (doc.objects !== this.objects) this.rebuild(doc);
+  }
+
+  private rebuild(doc: SceneDoc): void {
     const kept = new Map(this.colliders.map((c) => [c.objectId, c]));
     const previous = new Map(this.objects.map((o) => [o.id, o]));
     this.colliders = [];
@@ -71,19 +77,20 @@ export class CollisionWorld {
       collider.update(poses[collider.objectIndex]!, frames[collider.objectIndex]!.motion.velocity);
       if (collider.speed > fastest) fastest = collider.speed;
     }
-    const halfFrame = 0.5 / doc.settings.fps;
+    const halfFrame = (this.timing.halfFrame = 0.5 / doc.settings.fps);
     this.sortByMinX();
     this.count = 0;
     const order = this.order;
     for (let i = 0; i < order.length; i++) {
       const first = colliders[order[i]!]!;
-      const reach = first.worldBox.max.x + maxContactReach(first, fastest, halfFrame);
+      // The farthest along x that anything can still touch it: its gap with the largest, at the fastest's speed.
+      const reach = first.bounds.max.x + CONTACT_GAP_SHARE * first.boundsExtent + (first.speed + fastest) * halfFrame;
       for (let j = i + 1; j < order.length; j++) {
         const second = colliders[order[j]!]!;
-        if (second.worldBox.min.x > reach) break;
-        if (!boxesNear(first, second, halfFrame)) continue;
-        if (first.objectIndex < second.objectIndex) this.testPair(first, second, halfFrame);
-        else this.testPair(second, first, halfFrame);
+        if (second.bounds.min.x > reach) break;
+        if (!this.boundsNear(first, second)) continue;
+        if (first.objectIndex < second.objectIndex) this.testPair(first, second);
+        else this.testPair(second, first);
       }
     }
     return this.count;
@@ -104,7 +111,14 @@ export class CollisionWorld {
     return this.step(doc, evaluate(doc, t));
   }
 
-  private testPair(a: Collider, b: Collider, halfFrame: number): void {
+  /** Whether a's and b's bounds, widened by how near they may come and still touch, overlap. */
+  private boundsNear(a: Collider, b: Collider): boolean {
+    const p = a.bounds, q = b.bounds;
+    const gap = CONTACT_GAP_SHARE * Math.min(a.boundsExtent, b.boundsExtent) + (a.speed + b.speed) * this.timing.halfFrame;
+    return p.min.x <= q.max.x + gap && q.min.x <= p.max.x + gap && p.min.y <= q.max.y + gap && q.min.y <= p.max.y + gap && p.min.z <= q.max.z + gap && q.min.z <= p.max.z + gap;
+  }
+
+  private testPair(a: Collider, b: Collider): void {
     const key = a.objectIndex * this.objectCount + b.objectIndex;
     let state = this.pairs.get(key);
     if (!state) {
@@ -112,7 +126,7 @@ export class CollisionWorld {
       this.pairs.set(key, state);
     }
     if (state.versionA !== a.version || state.versionB !== b.version) {
-      state.touching = contactBetween(a, b, state.contact, halfFrame);
+      state.touching = contactBetween(a, b, state.contact, this.timing);
       state.versionA = a.version;
       state.versionB = b.version;
     }
@@ -136,18 +150,13 @@ export class CollisionWorld {
     const order = this.order, colliders = this.colliders;
     for (let i = 1; i < order.length; i++) {
       const item = order[i]!;
-      const x = colliders[item]!.worldBox.min.x;
+      const x = colliders[item]!.bounds.min.x;
       let j = i - 1;
-      while (j >= 0 && colliders[order[j]!]!.worldBox.min.x > x) {
+      while (j >= 0 && colliders[order[j]!]!.bounds.min.x > x) {
         order[j + 1] = order[j]!;
         j--;
       }
       order[j + 1] = item;
     }
   }
-}
-
-function boxesNear(a: Collider, b: Collider, halfFrame: number): boolean {
-  const p = a.worldBox, q = b.worldBox, gap = contactReach(a, b, halfFrame);
-  return p.min.x <= q.max.x + gap && q.min.x <= p.max.x + gap && p.min.y <= q.max.y + gap && q.min.y <= p.max.y + gap && p.min.z <= q.max.z + gap && q.min.z <= p.max.z + gap;
 }
