@@ -86,3 +86,15 @@ test('view preferences survive a reload: the lattice checkbox, the node graph an
   await expect(page.getByRole('button', { name: 'Node graph' })).toHaveAttribute('aria-pressed', 'true');
   expect(Math.abs((await page.getByRole('region', { name: 'Timeline' }).boundingBox())!.height - stepped)).toBeLessThan(2);
 });
+
+test('the viewport’s contact corner names the scene on screen: opening another scene rewrites it', async ({ page }) => {
+  await open(page);
+  // The ball's first floor contact: its marker moves the playhead there.
+  await page.getByRole('button', { name: /^Contact with Floor at/ }).first().click();
+  await expect(page.getByTestId('live-contacts')).toHaveText('Touching: Floor – Ball');
+  await page.getByRole('button', { name: 'Scene ▾' }).click();
+  await page.getByRole('menuitem', { name: /Duck dash/ }).click();
+  await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue(/Duck dash/);
+  // The same pair of object indices touches (the floor and the duck): the names are the new scene's.
+  await expect(page.getByTestId('live-contacts')).toHaveText('Touching: Floor – Duck');
+});
