@@ -84,3 +84,27 @@ test('a preset card takes Enter: the preset is added to the selected object at t
   await page.keyboard.press('Control+z');
   await expect(page.locator('[data-clip-id]')).toHaveCount(before);
 });
+
+test('a curve point in the node graph moves with the arrow keys, one undo step each', async ({ page }) => {
+  await open(page);
+  await page.getByRole('button', { name: /^Bend », Fish/ }).first().focus();
+  await page.keyboard.press('Enter');
+  await page.getByRole('button', { name: 'Node graph' }).focus();
+  await page.keyboard.press('Enter');
+  const editor = page.getByRole('img', { name: 'Animation curve editor' }).first();
+  await expect(editor).toBeVisible();
+  // A preset's end points are held at (0, 0) and (1, 1); a custom curve's end takes the keys.
+  const effect = page.locator('.react-flow__node').filter({ has: page.locator('[data-node-kind="effect"]') }).first();
+  await effect.getByLabel('Stylization Type').focus();
+  await effect.getByLabel('Stylization Type').selectOption({ label: 'Custom' });
+  const end = () => editor.getByRole('button', { name: /^Curve point 2 of 2/ });
+  await end().focus();
+  await expect(end()).toHaveAccessibleName('Curve point 2 of 2: time 1.00, value 1.00');
+  await page.keyboard.press('Shift+ArrowDown');
+  await expect(end()).toHaveAccessibleName('Curve point 2 of 2: time 1.00, value 0.90');
+  await page.keyboard.press('ArrowDown');
+  await expect(end()).toHaveAccessibleName('Curve point 2 of 2: time 1.00, value 0.89');
+  // One Ctrl+Z undoes one key.
+  await page.keyboard.press('Control+z');
+  await expect(end()).toHaveAccessibleName('Curve point 2 of 2: time 1.00, value 0.90');
+});

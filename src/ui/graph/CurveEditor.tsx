@@ -3,6 +3,8 @@
 // remove it. A preset's
 // end points stay at (0, 0) and (1, 1) and their tangents follow the clip's Easing (drawn, not
 // dragged); a custom curve's are free in value. A drag previews live and is one undo step.
+// By keyboard (issue 24): each point it may move is a tab stop; ← / → move it in time, ↑ / ↓ in
+// value, by 0.01 (Shift: 0.1), Delete removes an interior one; each key is one undo step.
 import { memo, useMemo, useRef, type PointerEvent } from 'react';
 import { sampleCurveValues } from '../../engine/curve';
 import type { CurvePoint } from '../../engine/schema';
@@ -113,6 +115,25 @@ export const CurveEditor = memo(function CurveEditor({ trackId, nodeId, points, 
     if (editable && index > 0 && index < points.length - 1) useScene.getState().apply((doc) => setAnimationCurve(doc, trackId, nodeId, removeCurvePoint(points, index)), 'remove curve point');
   };
 
+  /** Arrow keys move a focused point by 0.01 (Shift: 0.1); Delete removes an interior one. */
+  const onPointKey = (index: number) => (event: React.KeyboardEvent<SVGCircleElement>) => {
+    if (!editable) return;
+    const step = event.shiftKey ? 0.1 : 0.01;
+    const point = points[index];
+    if (!point) return;
+    const moves: Record<string, [number, number]> = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, step], ArrowDown: [0, -step] };
+    const move = moves[event.key];
+    let next: CurvePoint[] | null = null;
+    if (move) next = moveCurvePoint(points, index, point.time + move[0], point.value + move[1], rules);
+    else if ((event.key === 'Delete' || event.key === 'Backspace') && index > 0 && index < points.length - 1) next = removeCurvePoint(points, index);
+    if (!next) return;
+    // The node graph's own arrow keys move nodes: this point's are the point's.
+    event.preventDefault();
+    event.stopPropagation();
+    const edited = next;
+    useScene.getState().apply((doc) => setAnimationCurve(ownGraph(doc, trackId)?.doc ?? doc, trackId, nodeId, edited), move ? 'move curve point' : 'remove curve point');
+  };
+
   const last = shown.length - 1;
   return (
     <svg
@@ -153,6 +174,10 @@ export const CurveEditor = memo(function CurveEditor({ trackId, nodeId, points, 
                 cy={sy(p.value, range)}
                 r={5}
                 data-point={i}
+                tabIndex={held ? undefined : 0}
+                role={held ? undefined : 'button'}
+                aria-label={held ? undefined : `Curve point ${i + 1} of ${shown.length}: time ${p.time.toFixed(2)}, value ${p.value.toFixed(2)}`}
+                onKeyDown={held ? undefined : onPointKey(i)}
                 onPointerDown={held ? undefined : onGrab({ kind: 'point', index: i })}
                 onContextMenu={removePoint(i)}
               >
