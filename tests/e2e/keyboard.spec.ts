@@ -108,3 +108,43 @@ test('a curve point in the node graph moves with the arrow keys, one undo step e
   await page.keyboard.press('Control+z');
   await expect(end()).toHaveAccessibleName('Curve point 2 of 2: time 1.00, value 0.90');
 });
+
+test('two nodes connected without dragging: an output’s Connect… lists the inputs it may feed; one undo step', async ({ page }) => {
+  await open(page);
+  await page.getByRole('button', { name: 'Scene ▾' }).focus();
+  await page.keyboard.press('Enter');
+  await page.getByRole('menuitem', { name: /Duck dash/ }).focus();
+  await page.keyboard.press('Enter');
+  await page.getByRole('button', { name: /^Anticipation », Duck/ }).focus();
+  await page.keyboard.press('Enter');
+  await page.getByRole('button', { name: 'Node graph' }).focus();
+  await page.keyboard.press('Enter');
+  const graph = page.getByRole('region', { name: 'Node graph' });
+  const header = graph.locator('.cluster-header[data-track-id="duck-anticipation"]');
+  await header.getByRole('button', { name: '+ Action node' }).focus();
+  await page.keyboard.press('Enter');
+  await header.getByRole('menuitem', { name: 'Rotate' }).focus();
+  await page.keyboard.press('Enter');
+  const node = (kind: string, action?: string) => graph.locator(`.react-flow__node[data-id^="duck-anticipation|"]`).filter({ has: page.locator(`[data-node-kind="${kind}"]${action ? `[data-action="${action}"]` : ''}`) });
+  const rotate = node('action', 'rotate');
+  await expect(rotate).toContainText('Not running');
+
+  // Rotate's action output → the Effect (it replaces Bend's edge), then the Animation's progress → Rotate.
+  await rotate.getByRole('button', { name: 'Connect action…' }).focus();
+  await page.keyboard.press('Enter');
+  await rotate.getByRole('menuitem', { name: 'Anticipation Effect · action' }).focus();
+  await page.keyboard.press('Enter');
+  await expect(node('effect')).toContainText('Incomplete: no Animation node is connected to the Action node');
+  const animation = node('animation');
+  await animation.getByRole('button', { name: 'Connect progress…' }).focus();
+  await page.keyboard.press('Enter');
+  // Only the inputs it may feed: not the Effect's action input, nor Bend's progress, which it feeds already.
+  await expect(animation.getByRole('menuitem')).toHaveText(['Rotate Action · progress']);
+  await animation.getByRole('menuitem', { name: 'Rotate Action · progress' }).focus();
+  await page.keyboard.press('Enter');
+  await expect(node('effect')).not.toContainText('Incomplete');
+  await expect(page.getByRole('complementary', { name: 'Inspector' }).getByText('Anticipation (Rotate) parameters')).toBeVisible();
+  // One Ctrl+Z undoes the last connection: incomplete again.
+  await page.keyboard.press('Control+z');
+  await expect(node('effect')).toContainText('Incomplete');
+});

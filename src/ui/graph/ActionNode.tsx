@@ -5,8 +5,9 @@ import { Handle, Position, type NodeProps } from '@xyflow/react';
 import { memo } from 'react';
 import { actionModule } from '../../engine/registry';
 import type { ActionFlowNode } from './graph-view';
+import { ConnectMenu } from './ConnectMenu';
 
-export const ActionNode = memo(function ActionNode({ data, selected }: NodeProps<ActionFlowNode>) {
+export const ActionNode = memo(function ActionNode({ id, data, selected }: NodeProps<ActionFlowNode>) {
   const fields = actionModule(data.action).fields;
   return (
     <div
@@ -24,6 +25,7 @@ export const ActionNode = memo(function ActionNode({ data, selected }: NodeProps
         ))}
       </ul>
       {!data.running && <p className="node-note">Not running: connect it to the Effect node (and an Animation node to it).</p>}
+      <ConnectMenu flowNodeId={id} output="action" />
       <Handle type="source" position={Position.Right} id="action" className="handle-action" title="action" />
     </div>
   );

@@ -7,9 +7,10 @@ import { memo } from 'react';
 import { useUi } from '../../store/ui-store';
 import { useSceneValue } from '../hooks/useSceneValue';
 import { CurveEditor } from './CurveEditor';
+import { ConnectMenu } from './ConnectMenu';
 import { animationCurve, type AnimationFlowNode } from './graph-view';
 
-export const AnimationNode = memo(function AnimationNode({ data }: NodeProps<AnimationFlowNode>) {
+export const AnimationNode = memo(function AnimationNode({ id, data }: NodeProps<AnimationFlowNode>) {
   const { trackId, nodeId } = data;
   const activeClipId = useUi((state) => state.selectedClipIds[0] ?? null);
   const curve = useSceneValue((doc) => animationCurve(doc, trackId, nodeId, activeClipId));
@@ -19,6 +20,7 @@ export const AnimationNode = memo(function AnimationNode({ data }: NodeProps<Ani
       <div className="node-title">Animation</div>
       {curve && <CurveEditor trackId={trackId} nodeId={nodeId} points={curve.points} shown={curve.shown} editable={data.editable} rules={{ holdEnds: data.holdEnds }} />}
       {data.note && <p className="node-note">{data.note}</p>}
+      <ConnectMenu flowNodeId={id} output="progress" />
       <Handle type="source" position={Position.Right} id="progress" className="handle-progress" title="progress" />
     </div>
   );
