@@ -68,13 +68,13 @@ export function App() {
           <PanelBoundary name="inspector"><Inspector /></PanelBoundary>
         </div>
       </main>
-      <div className={`bottom-pane${showGraph ? ' with-graph' : ''}`}>
+      <section className={`bottom-pane${showGraph ? ' with-graph' : ''}`} aria-label="Animation editor">
         <PaneSplitter />
         {/* Across the timeline and the node graph, so that it keeps to one row with the graph open. */}
         <PanelBoundary name="timeline toolbar"><TimelineToolbar /></PanelBoundary>
         <PanelBoundary name="timeline"><Timeline /></PanelBoundary>
         {showGraph && <PanelBoundary name="node graph"><GraphPanel /></PanelBoundary>}
-      </div>
+      </section>
       <PanelBoundary name="messages">
         <StorageNotices />
         <LoadReport />

@@ -36,7 +36,7 @@ export function CurvePlot({ points, direction }: { points: readonly CurvePoint[]
         <line className="curve-grid" x1={PAD.left} x2={PAD.left + innerW} y1={y(0)} y2={y(0)} />
         <text className="curve-tick" x={PAD.left - 4} y={y(1) + 3} textAnchor="end">1</text>
         <text className="curve-tick" x={PAD.left - 4} y={y(0) + 3} textAnchor="end">0</text>
-        <path className="curve-line" d={d} data-testid="curve-path" aria-label="Animation curve" />
+        <path className="curve-line" d={d} data-testid="curve-path" />
         {/* The direction local time runs in: reverse plays the curve from its end back to its start. */}
         <line className="curve-arrow" x1={PAD.left + 30} x2={PAD.left + innerW - 30} y1={arrowY} y2={arrowY} />
         <path

@@ -149,6 +149,7 @@ export function SliderField({ label, value, range, step, unit, mixed, stepLabel 
       <span className="entry">
         <input
           type="range"
+          aria-label={label}
           title={label}
           min={range.min}
           max={range.max}

@@ -1,0 +1,36 @@
+// Issue 24: axe-core (the engine Excalidraw and tldraw test with) over the demo in the states a
+// person meets: as it opens, with the node graph open, with a clip and with an object selected,
+// with the load report and the Scene menu open. No rule is disabled.
+import AxeBuilder from '@axe-core/playwright';
+import { expect, test, type Page } from '@playwright/test';
+import demo from '../../src/io/demo-scene.json' with { type: 'json' };
+import { openFile } from './canvas';
+
+async function open(page: Page): Promise<void> {
+  await page.goto('/');
+  await page.waitForFunction(() => performance.getEntriesByName('sway:scene-ready').length > 0);
+}
+
+async function violations(page: Page): Promise<string[]> {
+  const results = await new AxeBuilder({ page }).analyze();
+  return results.violations.map((v) => `${v.id} (${v.nodes.length}): ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(' | ')}`);
+}
+
+test('the demo, the node graph, a selected clip and object, the load report and the Scene menu have no axe violations', async ({ page }) => {
+  await open(page);
+  expect(await violations(page), 'as it opens').toEqual([]);
+  await page.getByRole('button', { name: /^Squash », Ball/ }).first().click();
+  expect(await violations(page), 'a clip selected').toEqual([]);
+  await page.getByRole('button', { name: 'Node graph' }).click();
+  await expect(page.getByRole('region', { name: 'Node graph' })).toBeVisible();
+  expect(await violations(page), 'the node graph open').toEqual([]);
+  await page.getByRole('complementary', { name: 'Objects' }).getByRole('button', { name: /^Fish/ }).click();
+  expect(await violations(page), 'an object selected').toEqual([]);
+  const broken = structuredClone(demo) as Record<string, any>;
+  broken.tracks[0].clips[0].duration = -3;
+  await openFile(page, 'broken.json', JSON.stringify(broken));
+  await expect(page.getByRole('status').filter({ hasText: 'Opened' })).toContainText('with 1 repair');
+  expect(await violations(page), 'the load report open').toEqual([]);
+  await page.getByRole('button', { name: 'Scene ▾' }).click();
+  expect(await violations(page), 'the Scene menu open').toEqual([]);
+});
