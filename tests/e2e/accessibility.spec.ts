@@ -19,6 +19,8 @@ async function violations(page: Page): Promise<string[]> {
 test('the demo, the node graph, a selected clip and object, the load report and the Scene menu have no axe violations', async ({ page }) => {
   await open(page);
   expect(await violations(page), 'as it opens').toEqual([]);
+  // The canvas's text alternative names what it shows.
+  await expect(page.getByRole('region', { name: 'Viewport' })).toHaveAccessibleDescription(/^The 3D view of the scene: Floor, Ball and Fish\./);
   await page.getByRole('button', { name: /^Squash », Ball/ }).first().click();
   expect(await violations(page), 'a clip selected').toEqual([]);
   await page.getByRole('button', { name: 'Node graph' }).click();

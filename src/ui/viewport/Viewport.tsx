@@ -32,7 +32,11 @@ export function Viewport() {
     return () => window.removeEventListener('keydown', onKey);
   }, []);
   return (
-    <div className="viewport" data-testid="viewport">
+    // A text alternative for the canvas (issue 24): the objects shown, and (the readout) who touches whom in the frame.
+    <section className="viewport" data-testid="viewport" aria-label="Viewport" aria-describedby="viewport-description viewport-contacts">
+      <p id="viewport-description" className="visually-hidden">
+        The 3D view of the scene: {describeObjects(objects)}. Drag to orbit, click an object to select it.
+      </p>
       <Canvas
         shadows="percentage"
         frameloop="demand"
@@ -71,7 +75,7 @@ export function Viewport() {
         <ContactArrows readout={contactReadout} />
         <OrbitCamera />
       </Canvas>
-      <div className="contact-readout" ref={contactReadout} data-testid="live-contacts" />
+      <div className="contact-readout" id="viewport-contacts" ref={contactReadout} data-testid="live-contacts" />
       {selected && !selected.hidden && (
         <div className="gizmo-modes" role="toolbar" aria-label="Gizmo">
           {(['translate', 'rotate', 'scale'] as const).map((m, i) => (
@@ -81,6 +85,13 @@ export function Viewport() {
           ))}
         </div>
       )}
-    </div>
+    </section>
   );
+}
+
+/** "Floor, Ball and Fish (hidden)": the objects, as the viewport's description names them. */
+function describeObjects(objects: readonly { name: string; hidden: boolean }[]): string {
+  const names = objects.map((o) => (o.hidden ? `${o.name} (hidden)` : o.name));
+  if (names.length === 0) return 'no objects';
+  return names.length === 1 ? names[0]! : `${names.slice(0, -1).join(', ')} and ${names[names.length - 1]}`;
 }
