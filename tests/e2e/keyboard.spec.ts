@@ -148,3 +148,25 @@ test('two nodes connected without dragging: an output’s Connect… lists the i
   await page.keyboard.press('Control+z');
   await expect(node('effect')).toContainText('Incomplete');
 });
+
+test('a node in the node graph moves with the arrow keys, and the move is stored and undone', async ({ page }) => {
+  await open(page);
+  await page.getByRole('button', { name: /^Bend », Fish/ }).first().focus();
+  await page.keyboard.press('Enter');
+  await page.getByRole('button', { name: 'Node graph' }).focus();
+  await page.keyboard.press('Enter');
+  const graph = page.getByRole('region', { name: 'Node graph' });
+  const action = graph.locator('.react-flow__node').filter({ has: page.locator('[data-node-kind="action"]') }).first();
+  await expect(action).toBeVisible();
+  await action.focus();
+  await page.keyboard.press('Enter'); // selects the focused node
+  const x = async () => (await action.boundingBox())!.x;
+  const before = await x();
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('ArrowRight');
+  await expect.poll(x).toBeGreaterThan(before + 5);
+  await page.keyboard.press('Control+z');
+  await expect(page.getByText('Undo: move node')).toBeVisible();
+  await page.keyboard.press('Control+z');
+  await expect.poll(async () => Math.abs((await x()) - before)).toBeLessThan(1);
+});

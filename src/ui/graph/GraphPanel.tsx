@@ -84,11 +84,30 @@ export function GraphPanel() {
     return previousEdges.current;
   }, [view.edges, selectedEdges]);
 
-  const onNodesChange = useCallback((changes: NodeChange<FlowNode>[]) => setNodes((current) => applyNodeChanges(changes, current)), []);
   const clusterTop = useCallback((trackId: string) => view.clusters.find((c) => c.trackId === trackId)?.bandTop ?? 0, [view.clusters]);
+  // A node moved by React Flow's arrow keys (a focused, selected node) is stored as a drag is, one
+  // undo step a key; a mouse drag's moves are stored once, when it stops.
+  const dragging = useRef(false);
+  const onNodesChange = useCallback(
+    (changes: NodeChange<FlowNode>[]) => {
+      setNodes((current) => applyNodeChanges(changes, current));
+      if (dragging.current) return;
+      const moves = changes.flatMap((change) =>
+        change.type === 'position' && change.position && !change.dragging && !parseFlowId(change.id).id.startsWith('#')
+          ? [{ ...parseFlowId(change.id), position: { x: Math.round(change.position.x), y: Math.round(change.position.y - clusterTop(parseFlowId(change.id).trackId)) } }]
+          : [],
+      );
+      if (moves.length) useScene.getState().apply((d) => moves.reduce((next, m) => moveGraphNode(next, m.trackId, m.id, m.position), d), moves.length > 1 ? 'move nodes' : 'move node');
+    },
+    [clusterTop],
+  );
 
+  const onNodeDragStart = useCallback(() => {
+    dragging.current = true;
+  }, []);
   const onNodeDragStop: OnNodeDrag<FlowNode> = useCallback(
     (_event, _node, dragged) => {
+      dragging.current = false;
       const moves = dragged.filter((n) => n.type !== 'cluster').map((n) => ({ ...parseFlowId(n.id), position: { x: Math.round(n.position.x), y: Math.round(n.position.y - clusterTop(parseFlowId(n.id).trackId)) } }));
       useScene.getState().apply((d) => moves.reduce((next, m) => moveGraphNode(next, m.trackId, m.id, m.position), d), moves.length > 1 ? 'move nodes' : 'move node');
     },
@@ -150,6 +169,7 @@ export function GraphPanel() {
           edges={edges}
           nodeTypes={nodeTypes}
           onNodesChange={onNodesChange}
+          onNodeDragStart={onNodeDragStart}
           onNodeDragStop={onNodeDragStop}
           onNodeClick={onNodeClick}
           onEdgeClick={onEdgeClick}
