@@ -1,6 +1,7 @@
 // Issue 24: axe-core (the engine Excalidraw and tldraw test with) over the demo in the states a
 // person meets: as it opens, with the node graph open, with a clip and with an object selected,
-// with the load report and the Scene menu open. No rule is disabled.
+// with the load report and the Scene menu open. No rule is disabled, and the experimental
+// label-in-name rule is turned on.
 import AxeBuilder from '@axe-core/playwright';
 import { expect, test, type Page } from '@playwright/test';
 import demo from '../../src/io/demo-scene.json' with { type: 'json' };
@@ -12,7 +13,8 @@ async function open(page: Page): Promise<void> {
 }
 
 async function violations(page: Page): Promise<string[]> {
-  const results = await new AxeBuilder({ page }).analyze();
+  // With the experimental rule that a control's name includes its visible label (WCAG 2.5.3) on too.
+  const results = await new AxeBuilder({ page }).options({ rules: { 'label-content-name-mismatch': { enabled: true } } }).analyze();
   return results.violations.map((v) => `${v.id} (${v.nodes.length}): ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(' | ')}`);
 }
 

@@ -19,7 +19,7 @@ function DurationField() {
   });
   return (
     <label className="duration-field" title="Scene duration">
-      Length
+      Duration
       <input size={4} aria-label="Scene duration" {...inputProps} />
       s
       {error && <span role="alert" className="field-error">{error}</span>}
