@@ -26,7 +26,7 @@ function general(box: LatticeBox, g: any): BendWriter {
 // Oracle: the closed-form axis bend (AxisBendWriter) against the general per-pair BendWriter it
 // replaces for ±X/±Y/±Z directions, on random boxes, centres, factors and separable offsets.
 describe('axis bend = general bend', () => {
-  it('agrees on 300 random bends (seed 7), written over and added, to 1e-9', () => {
+  it('agrees on 300 random bends (seed 7), written over (under a scaling) and added, to 1e-9', () => {
     const rnd = mulberry32(7);
     for (let n = 0; n < 300; n++) {
       const min = [rnd() - 1, rnd() - 1, rnd() - 1] as const;
@@ -36,10 +36,11 @@ describe('axis bend = general bend', () => {
       expect(fast).toBeInstanceOf(AxisBendWriter);
       const slow = general(box, g);
       const sep = Float64Array.from({ length: 12 }, () => rnd() - 0.5);
+      const scale = Float64Array.from({ length: 3 }, () => 0.2 + 2 * rnd());
       const amount = rnd();
       fast.amount[0] = amount; slow.amount[0] = amount;
       const a = new Float64Array(192), b = new Float64Array(192);
-      const wa = fast.writeOver(a, sep, false), wb = slow.writeOver(b, sep);
+      const wa = fast.writeOver(a, sep, scale, false), wb = slow.writeOver(b, sep, scale);
       expect(wa).toBe(wb);
       for (let i = 0; i < 192; i++) if (!(Math.abs(a[i]! - b[i]!) < 1e-9 * (1 + Math.abs(b[i]!)))) throw new Error(`${n} ${i} ${a[i]} ${b[i]}`);
       const base = Float64Array.from({ length: 192 }, () => rnd());

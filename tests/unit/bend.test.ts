@@ -4,6 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { Vector3 } from 'three';
 import { evaluate } from '../../src/engine/evaluate';
 import { deformVertex, type LatticeBox } from '../../src/engine/ffd';
+import { FOLD_MARGIN, MAX_LAYER_TURN } from '../../src/engine/registry/actions/bend-limit';
 import type { SceneDoc } from '../../src/engine/schema';
 import catalog from '../../src/engine/model-catalog.json';
 import { linearClip, object, rawScene, restore, track, type Raw } from './helpers/scene';
@@ -73,7 +74,11 @@ describe('Bend on the duck, Bottom Center, +X, factor 1', () => {
 
   it('puts every control point on its circle: turned by θ = κ·s about the axis through C + D/κ', () => {
     const height = duck.max[1] - duck.min[1];
-    const kappa = (Math.PI / 2) / height; // factor 1: the far end (s = height) turns 90°
+    // Factor 1 asks for κ = (π/2) / height (the far end turned 90°), which brings the circle's
+    // centre within the duck's half-width of its inner side (det J 0.05 there): the bend is held
+    // at the radius its thickness allows (bend-limit.ts), and so at the layers' largest turn.
+    const halfWidth = (duck.max[0] - duck.min[0]) / 2;
+    const kappa = Math.min((Math.PI / 2) / height, 1 / (FOLD_MARGIN * halfWidth), MAX_LAYER_TURN / (height / 3));
     const c = new Vector3(mid(duck, 0), duck.min[1], mid(duck, 2));
     for (let p = 0; p < 64; p++) {
       const rest = new Vector3(...restPoint(duck, p));

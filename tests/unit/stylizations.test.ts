@@ -310,11 +310,13 @@ describe('combining tracks', () => {
     expect(pose.lattice.every((x) => x === 0)).toBe(true);
   });
 
-  it('two deforming tracks add their lattice displacements (paper §5)', () => {
+  it('two deforming tracks add their lattice displacements (paper §5), and a scaling scales the others’ too (§5.1.3)', () => {
     const scaled = lattice([track('s', 'scale', 'duck', [scaleClip])]);
     const bent = lattice([track('b', 'bend', 'duck', [bendClip])]);
     const both = lattice([track('s', 'scale', 'duck', [scaleClip]), track('b', 'bend', 'duck', [bendClip])]);
-    expectVec(both, scaled.map((x, i) => x + bent[i]!), 1e-6);
+    // The Scale node scales each FFD vertex where the bend put it: S (p + d) = S p + S d, S at t = 0.6.
+    const factors = [1.4, 0.7, 1.1].map((end) => 1 + 0.6 * (end - 1));
+    expectVec(both, scaled.map((x, i) => x + factors[i % 3]! * bent[i]!), 1e-6);
     const twice = lattice([track('b', 'bend', 'duck', [bendClip]), track('b2', 'bend', 'duck', [{ ...bendClip, id: 'b2' }])]);
     expectVec(twice, bent.map((x) => 2 * x), 1e-6);
   });

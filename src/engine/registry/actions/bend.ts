@@ -12,12 +12,14 @@
 // The lattice carries the bend with cubic Bernstein weights, which reproduce only linear fields,
 // so a centre between lattice planes (Center, or a freeform point) would drift with the bend; the
 // writer subtracts the lattice's displacement at the centre (a translation, which the lattice
-// reproduces exactly) so the Bend Center stays pinned.
+// reproduces exactly) so the Bend Center stays pinned. Past what the object's thickness allows
+// (bend-limit.ts) the bend bends no further.
 import { Quaternion, Vector3 } from 'three';
 import { z } from 'zod';
 import { boxSize as boxSizeOf, LATTICE_POINTS, restCoordinate, type LatticeBox } from '../../ffd';
 import { AxisBendWriter } from './axis-bend';
 import { latticeWeights, longestAxisFrom, MotionBendWriter } from './motion-bend';
+import { curvatureLimit } from './bend-limit';
 import type { LatticeWriter } from '../../lattice-accumulator';
 import { AXES, CENTERS, vec3, type Axis, type Center, type Vec3 } from '../../schema-parts';
 import { axisVector, centerPoint } from '../geometry';
@@ -77,6 +79,12 @@ export class BendWriter implements LatticeWriter {
   private readonly pairPinWeight: Float64Array;
   /** Each control point's pair, as the offset of its vector in `pairVectors`. */
   private readonly pointOffset: Uint8Array;
+  /** The composition guard's share of the bend, [0]: 1 but while it turns the bend back (LatticeWriter.share). */
+  readonly share = Float64Array.of(1);
+  /** The largest curvature towards D and away from it (bend-limit.ts): a typed array, read as raw doubles. */
+  private readonly limits = new Float64Array(2);
+  /** The box axis L lies along, if it does: each layer across it turns as one piece (LatticeWriter.layerAxis); else -1. */
+  readonly layerAxis: number;
 
   constructor(
     readonly length: Vector3,
@@ -103,11 +111,21 @@ export class BendWriter implements LatticeWriter {
     this.pairLength = Uint8Array.from(pairs, (pair) => pair.u);
     this.pairAcross = Float64Array.from(pairs, (pair) => pair.a);
     this.pairPinWeight = Float64Array.from(pairs, (pair) => pair.weight);
+    const across = points.map((p) => p.a), along = points.map((p) => p.s);
+    const mean = across.reduce((sum, a) => sum + a, 0) / across.length;
+    const spacing = (Math.max(...along) - Math.min(...along)) / 3;
+    this.limits[0] = curvatureLimit(Math.max(...across), mean, spacing);
+    this.limits[1] = curvatureLimit(-Math.min(...across), -mean, spacing);
+    this.layerAxis = [length.x, length.y, length.z].findIndex((v) => Math.abs(v) === 1);
   }
 
   /** Fills the pair scratch with this frame's pinned displacements; false when there is no bend. */
   private turn(): boolean {
-    const k = this.curvature * this.amount[0]!;
+    let k = this.curvature * this.amount[0]!;
+    const towards = this.limits[0]!, away = this.limits[1]!;
+    if (k > towards) k = towards;
+    else if (k < -away) k = -away;
+    k *= this.share[0]!;
     if (Math.abs(k) < 1e-12) return false;
     const radius = 1 / k;
     for (let u = 0; u < this.lengths.length; u++) {
@@ -152,20 +170,22 @@ export class BendWriter implements LatticeWriter {
 
   /**
    * The fused pass for the common case, one bend: writes the separable offsets (12 coefficients,
-   * [4 · axis + index]) with the bend added, each control point once and without reading back.
+   * [4 · axis + index]) with the bend, scaled by `scale` (xyz), added, each control point once and
+   * without reading back.
    */
-  writeOver(lattice: Float64Array, separable: Float64Array): boolean {
+  writeOver(lattice: Float64Array, separable: Float64Array, scale: Float64Array): boolean {
     if (!this.turn()) return false;
     const offsets = this.pointOffset;
+    const sx = scale[0]!, sy = scale[1]!, sz = scale[2]!;
     for (let k = 0, p = 0, w = 0; k < 4; k++) {
       const z = separable[8 + k]!;
       for (let j = 0; j < 4; j++) {
         const y = separable[4 + j]!;
         for (let i = 0; i < 4; i++, p++, w += 3) {
           const v = offsets[p]!;
-          lattice[w] = separable[i]! + pairVectors[v]!;
-          lattice[w + 1] = y + pairVectors[v + 1]!;
-          lattice[w + 2] = z + pairVectors[v + 2]!;
+          lattice[w] = separable[i]! + sx * pairVectors[v]!;
+          lattice[w + 1] = y + sy * pairVectors[v + 1]!;
+          lattice[w + 2] = z + sz * pairVectors[v + 2]!;
         }
       }
     }
@@ -232,7 +252,7 @@ export const bendAction = defineAction({
   hold: HOLD_END,
   params: bendParams,
   fields: BEND_FIELDS,
-  help: 'Bend Factor 1 turns the far end of the object by 90°; negative factors bend the other way.',
+  help: 'Bend Factor 1 asks for the far end of the object turned by 90°; negative factors bend the other way. A bend never bends tighter than the object’s thickness allows, nor by more than 75° from end to end: past that, a larger factor bends it no further.',
   prepare(p, target): PreparedBend {
     const box = target.box;
     const size = Math.max(boxSizeOf(box, 0), boxSizeOf(box, 1), boxSizeOf(box, 2));

@@ -35,6 +35,6 @@ export const anticipationEffect = defineEffect({
   // 1.15 × 0.75 × 1.15 ≈ 0.99: the crouch keeps the volume.
   defaults: { bendCenter: 'bottomCenter', bendDirection: '-X', bendFactor: 0.35, endScale: [1.15, 0.75, 1.15], scaleCenter: 'bottomCenter', endRotation: [0, -30, 0] },
   fields: [],
-  help: 'Pulls back over the first three quarters of the clip, holds, and releases at its end. Put it just before the move it prepares.',
+  help: 'Pulls back over the first three quarters of the clip, holds, and releases at its end. Put it just before the move it prepares. Its bend never bends tighter than the object’s thickness allows: past that, a larger Bend Factor pulls it back no further.',
   curve: anticipationCurve,
 });

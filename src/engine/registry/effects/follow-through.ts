@@ -44,7 +44,7 @@ export const followThroughEffect = defineEffect({
     { ...BEND_FIELDS[3], when: (p) => p.againstMotion !== true && p.bendDirection === 'freeform' },
     BEND_FIELDS[4],
   ],
-  help: 'The bend follows the object’s speed: none at rest, half the Bend Factor at one object length per second, never more than the full factor. Against the motion, the far end trails the way the object moves, and only motion across the object’s length counts: moving straight along it (a duck going straight up) does not bend it.',
+  help: 'The bend follows the object’s speed: none at rest, half the Bend Factor at one object length per second, never more than the full factor. Against the motion, the far end trails the way the object moves, and only motion across the object’s length counts: moving straight along it (a duck going straight up) does not bend it. Like every bend, it never bends tighter than the object’s thickness allows: past that, more speed bends it no further.',
   curve: envelopeCurve,
   actionParams: (p) => ({ ...p, bySpeed: true }),
 });
