@@ -149,7 +149,8 @@ export function SliderField({ label, value, range, step, unit, mixed, stepLabel 
       <span className="entry">
         <input
           type="range"
-          aria-label={label}
+          // Its own name (the label belongs to the number beside it), with the visible label in it.
+          aria-label={`${label} slider`}
           title={label}
           min={range.min}
           max={range.max}
