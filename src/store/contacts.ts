@@ -3,6 +3,7 @@
 import { create } from 'zustand';
 import type { ContactMarker } from '../engine/collision/sweep';
 import type { SceneDoc } from '../engine/schema';
+import { targetObjectIds, type Target } from './edits';
 
 export interface ContactsState {
   markers: readonly ContactMarker[];
@@ -44,4 +45,14 @@ export function markerTimes(): number[] {
 export function markerFrom(marker: ContactMarker, objectId: string): { otherId: string; normal: ContactMarker['normal'] } {
   if (marker.a === objectId) return { otherId: marker.b, normal: marker.normal };
   return { otherId: marker.a, normal: [-marker.normal[0] + 0, -marker.normal[1] + 0, -marker.normal[2] + 0] };
+}
+
+/** The markers of the contacts any of `objectIds` takes part in. */
+export function markersTouching(markers: readonly ContactMarker[], objectIds: ReadonlySet<string>): ContactMarker[] {
+  return markers.filter((m) => objectIds.has(m.a) || objectIds.has(m.b));
+}
+
+/** The current markers of a timeline row's target: its object's, or its members'. */
+export function contactsOfTarget(doc: SceneDoc, target: Target): ContactMarker[] {
+  return markersTouching(useContacts.getState().markers, new Set(targetObjectIds(doc, target)));
 }

@@ -10,8 +10,7 @@ import { addClip, type Target } from '../../store/edits';
 import { usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
 import { dropPlacement, type Placement } from '../../store/drop-placement';
-import { useContacts } from '../../store/contacts';
-import { targetObjectIds } from '../../store/edits';
+import { contactsOfTarget } from '../../store/contacts';
 import { useUi } from '../../store/ui-store';
 import { useSceneValue } from '../hooks/useSceneValue';
 import { SNAP_PX, timeAtClientX } from '../timeline/geometry';
@@ -33,15 +32,13 @@ function dropAt(preset: LibraryEntry, x: number, y: number, free: boolean): Drop
   const { doc } = useScene.getState();
   const zoom = useUi.getState().zoom;
   const target: Target = { kind: row.dataset.targetKind === 'group' ? 'group' : 'object', id: row.dataset.dropRow! };
-  const members = new Set(targetObjectIds(doc, target));
-  const contacts = useContacts.getState().markers.filter((m) => members.has(m.a) || members.has(m.b));
   const placement = dropPlacement(doc, {
     target,
     stylization: preset.stylization,
     time: timeAtClientX(x, lane.getBoundingClientRect().left, zoom),
     threshold: SNAP_PX / zoom,
     playhead: usePlayback.getState().time,
-    contacts,
+    contacts: contactsOfTarget(doc, target),
     free,
   });
   return { ...placement, target, trackId: row.dataset.trackId, row };

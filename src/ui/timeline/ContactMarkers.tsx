@@ -5,7 +5,7 @@ import { memo, useEffect, useMemo, useRef, useState } from 'react';
 import { createPortal } from 'react-dom';
 import type { ContactMarker } from '../../engine/collision/sweep';
 import type { Vec3 } from '../../engine/schema';
-import { markerFrom, useContacts } from '../../store/contacts';
+import { markerFrom, markersTouching, useContacts } from '../../store/contacts';
 import { useScene } from '../../store/scene-store';
 import { useDismiss } from '../useDismiss';
 import { addSquashAtEveryMarker, addSquashAtMarker, goToMarker } from './marker-commands';
@@ -19,7 +19,7 @@ export const ContactMarkers = memo(function ContactMarkers({ objectId, zoom }: {
   const markers = useContacts((state) => state.markers);
   // While a newer document is being swept, the markers shown are the last ones: drawn faded.
   const stale = useContacts((state) => state.sweeping);
-  const mine = useMemo(() => markers.filter((m) => m.a === objectId || m.b === objectId), [markers, objectId]);
+  const mine = useMemo(() => markersTouching(markers, new Set([objectId])), [markers, objectId]);
   return (
     <>
       {mine.map((marker) => (

@@ -2,7 +2,7 @@ import { useDismiss } from '../useDismiss';
 import { useRef, useState } from 'react';
 import { PRESETS, presetInfo } from '../../engine/presets';
 import type { Stylization } from '../../engine/schema';
-import { addClip, targetObjectIds } from '../../store/edits';
+import { addClip } from '../../store/edits';
 import { dropPlacement } from '../../store/drop-placement';
 import { SNAP_PX } from './geometry';
 import { renameGroup, renameObject, ungroup } from '../../store/scene-edits';
@@ -11,7 +11,7 @@ import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';
 import { PresetIcon } from '../library/PresetIcon';
 import type { TimelineRow } from './rows';
-import { useContacts } from '../../store/contacts';
+import { contactsOfTarget, markersTouching, useContacts } from '../../store/contacts';
 import { addSquashAtEveryMarker } from './marker-commands';
 
 /** Adds a preset clip to a row at the playhead, for people who do not drag: placed as a drop there would be. */
@@ -19,8 +19,7 @@ export function addPresetAtPlayhead(row: TimelineRow, stylization: Stylization, 
   let clipId: string | null = null;
   useScene.getState().apply((doc) => {
     const time = usePlayback.getState().time;
-    const members = new Set(targetObjectIds(doc, row.target));
-    const contacts = useContacts.getState().markers.filter((m) => members.has(m.a) || members.has(m.b));
+    const contacts = contactsOfTarget(doc, row.target);
     const { start, duration } = dropPlacement(doc, { target: row.target, stylization, time, threshold: SNAP_PX / useUi.getState().zoom, playhead: time, contacts, free: false });
     const result = addClip(doc, { target: row.target, stylization, start, duration, graphId: graph?.id });
     clipId = result.clipId;
@@ -41,7 +40,7 @@ export function RowHeader({ row, collapsed, selected }: Props) {
   const menu = useRef<HTMLDivElement>(null);
   useDismiss(menuOpen, menu, () => setMenuOpen(false));
   const isGroup = row.target.kind === 'group';
-  const contacts = useContacts((state) => (isGroup ? 0 : state.markers.filter((m) => m.a === row.id || m.b === row.id).length));
+  const contacts = useContacts((state) => (isGroup ? 0 : markersTouching(state.markers, new Set([row.id])).length));
   const commitName = (name: string) => {
     setEditing(false);
     useScene.getState().apply((doc) => (isGroup ? renameGroup(doc, row.id, name) : renameObject(doc, row.id, name)), isGroup ? 'rename group' : 'rename object');

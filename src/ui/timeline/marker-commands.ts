@@ -1,7 +1,7 @@
 // What a user does from an event marker: go to it, and add a squash there.
 import type { ContactMarker } from '../../engine/collision/sweep';
 import { addSquashAtContact, addSquashAtEveryContact, type EveryContactResult, type SquashResult } from '../../store/contact-edits';
-import { markerFrom, useContacts } from '../../store/contacts';
+import { markerFrom, markersTouching, useContacts } from '../../store/contacts';
 import { usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';
@@ -30,12 +30,9 @@ export function addSquashAtMarker(marker: ContactMarker, objectId: string): void
   useUi.getState().setStatus(`Added a squash at the contact at ${marker.start.toFixed(2)} s${done.clipIds.length > 1 ? ', with stretches around it' : ''}.`);
 }
 
-/** The markers of an object's contacts. */
-export const markersOf = (objectId: string) => useContacts.getState().markers.filter((m) => m.a === objectId || m.b === objectId);
-
 /** "Add squash here" at each of the object's contacts: one undo step, said in the status line. */
 export function addSquashAtEveryMarker(objectId: string): void {
-  const contacts = markersOf(objectId).map((marker) => ({ objectId, time: marker.start, end: marker.end, point: marker.point, normal: markerFrom(marker, objectId).normal }));
+  const contacts = markersTouching(useContacts.getState().markers, new Set([objectId])).map((marker) => ({ objectId, time: marker.start, end: marker.end, point: marker.point, normal: markerFrom(marker, objectId).normal }));
   if (contacts.length === 0) {
     useUi.getState().setStatus('No contacts to squash at: this object touches nothing.');
     return;
