@@ -7,7 +7,7 @@ import {
 } from 'three';
 import { deformVertex, LATTICE_FLOATS, type LatticeBox } from '../../src/engine/ffd';
 import { FFD_FUNCTIONS_GLSL, FFD_UNIFORMS_GLSL } from '../../src/shaders/ffd.glsl';
-import { createFfdUniforms } from '../../src/ui/viewport/ffd-material';
+import { createFfdUniforms } from '../../src/render/ffd-material';
 import { mulberry32 } from '../unit/helpers/random';
 
 const SIDE = 32;

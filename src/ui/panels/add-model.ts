@@ -7,7 +7,7 @@ import { describeModelFailure } from '../../io/model-errors';
 import { putModel, sha256Hex } from '../../io/model-store';
 import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';
-import { rememberCustomModel } from '../viewport/custom-models';
+import { rememberCustomModel } from '../../render/custom-models';
 import { useToast } from './toast';
 
 export const isModelFile = (file: File) => /\.(glb|gltf)$/i.test(file.name);

@@ -4,21 +4,20 @@
 // the same lattice, so the animation still reads.
 import type { ThreeEvent } from '@react-three/fiber';
 import { useEffect, useMemo, useState } from 'react';
-import { BoxGeometry, MeshDepthMaterial, MeshStandardMaterial, RGBADepthPacking, type BufferGeometry } from 'three';
-import { boxSize } from '../../engine/ffd';
+import type { BufferGeometry } from 'three';
 import { objectBox } from '../../engine/model-box';
 import type { SceneObject } from '../../engine/schema';
 import type { ImportedModel } from '../../io/model-import';
 import { useUi } from '../../store/ui-store';
-import { loadCustomModel } from './custom-models';
-import { createFfdUniforms, patch } from './ffd-material';
+import { loadCustomModel } from '../../render/custom-models';
+import { placeholderGeometry } from '../../render/models';
+import { customLook, disposeLook } from '../../render/object-look';
 import { LatticeCage } from './LatticeCage';
 import { TrailMesh } from './TrailMesh';
-import type { MeshRegistry } from './mesh-registry';
+import type { MeshRegistry } from '../../render/mesh-registry';
 import { gizmoEngaged } from './TransformGizmo';
 
 const CLICK_SLOP_PX = 4;
-export const PLACEHOLDER_COLOR = '#9ea3ab';
 
 interface Props {
   object: SceneObject;
@@ -39,17 +38,11 @@ export function CustomModelMesh({ object, selected, registry }: Props) {
   }, [custom.hash]);
 
   const box = useMemo(() => objectBox(object), [custom]); // eslint-disable-line react-hooks/exhaustive-deps
-  const { geometry, surfaces, depth, uniforms, placeholder } = useMemo(() => {
-    const uniforms = createFfdUniforms(box);
+  const { geometry, surfaces, depth, uniforms, look, placeholder } = useMemo(() => {
     const ready = model !== null && model !== 'missing';
-    const surfaces = ready
-      ? model.materials.map((m) => m.clone() as MeshStandardMaterial)
-      : [new MeshStandardMaterial({ color: PLACEHOLDER_COLOR, roughness: 0.8, transparent: true, opacity: 0.85 })];
-    for (const surface of surfaces) patch(surface, uniforms, true);
-    const depth = new MeshDepthMaterial({ depthPacking: RGBADepthPacking });
-    patch(depth, uniforms, false);
+    const look = customLook(box, ready ? model : null);
     const geometry: BufferGeometry = ready ? model.geometry : placeholderGeometry(box);
-    return { geometry, surfaces, depth, uniforms, placeholder: !ready };
+    return { ...look, look, geometry, placeholder: !ready };
   }, [model, box]);
   const showLattice = useUi((state) => state.showLattice);
 
@@ -57,10 +50,9 @@ export function CustomModelMesh({ object, selected, registry }: Props) {
     for (const surface of surfaces) surface.emissive.set(selected ? '#0f1d3a' : '#000000');
   }, [surfaces, selected]);
   useEffect(() => () => {
-    for (const surface of surfaces) surface.dispose();
-    depth.dispose();
+    disposeLook(look);
     if (placeholder) geometry.dispose();
-  }, [surfaces, depth, geometry, placeholder]);
+  }, [look, geometry, placeholder]);
 
   const onClick = (event: ThreeEvent<MouseEvent>) => {
     if (event.delta > CLICK_SLOP_PX || gizmoEngaged()) return;
@@ -85,11 +77,4 @@ export function CustomModelMesh({ object, selected, registry }: Props) {
       <TrailMesh objectId={object.id} geometry={geometry} ffd={uniforms} registry={registry} />
     </mesh>
   );
-}
-
-/** A box of the model's size, subdivided so the lattice bends it visibly. */
-function placeholderGeometry(box: ReturnType<typeof objectBox>): BufferGeometry {
-  const geometry = new BoxGeometry(boxSize(box, 0), boxSize(box, 1), boxSize(box, 2), 6, 6, 6);
-  geometry.translate((box.min[0] + box.max[0]) / 2, (box.min[1] + box.max[1]) / 2, (box.min[2] + box.max[2]) / 2);
-  return geometry;
 }

@@ -5,7 +5,7 @@ import { useFrame } from '@react-three/fiber';
 import { useEffect, useMemo } from 'react';
 import { BufferAttribute, BufferGeometry, LineBasicMaterial, PointsMaterial } from 'three';
 import { LATTICE_FLOATS, LATTICE_POINTS, latticeIndex, restCoordinate, type LatticeBox } from '../../engine/ffd';
-import type { FfdUniforms } from './ffd-material';
+import type { FfdUniforms } from '../../render/ffd-material';
 
 const noRaycast = () => null;
 

@@ -3,21 +3,16 @@ import { useEffect, useMemo } from 'react';
 import type { Mesh } from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { modelBox } from '../../engine/compile';
-import modelCatalog from '../../engine/model-catalog.json';
 import type { SceneObject } from '../../engine/schema';
 import { useUi } from '../../store/ui-store';
-import { createFfdMaterials } from './ffd-material';
+import { modelUrl } from '../../render/models';
+import { bundledLook, disposeLook } from '../../render/object-look';
 import { LatticeCage } from './LatticeCage';
 import { TrailMesh } from './TrailMesh';
-import type { MeshRegistry } from './mesh-registry';
+import type { MeshRegistry } from '../../render/mesh-registry';
 import { gizmoEngaged } from './TransformGizmo';
 
 const CLICK_SLOP_PX = 4;
-
-export function modelUrl(model: string): string {
-  const file = (modelCatalog as Record<string, { file: string }>)[model]?.file ?? `models/${model}.glb`;
-  return `${import.meta.env.BASE_URL}${file}`;
-}
 
 interface Props {
   object: SceneObject;
@@ -29,20 +24,18 @@ export function ObjectMesh({ object, selected, registry }: Props) {
   const gltf = useLoader(GLTFLoader, modelUrl(object.model));
   const geometry = useMemo(() => (gltf.scene.getObjectByName(object.model) as Mesh).geometry, [gltf, object.model]);
   const box = useMemo(() => modelBox(object.model), [object.model]);
-  const materials = useMemo(() => createFfdMaterials(box, object.color), [box]);
+  const look = useMemo(() => bundledLook(box, object.color), [box]); // eslint-disable-line react-hooks/exhaustive-deps
+  const surface = look.surfaces[0]!;
   const showLattice = useUi((state) => state.showLattice);
   const isFloor = object.model === 'floor';
 
   useEffect(() => {
-    materials.surface.color.set(object.color);
-  }, [materials, object.color]);
+    surface.color.set(object.color);
+  }, [surface, object.color]);
   useEffect(() => {
-    materials.surface.emissive.set(selected ? '#0f1d3a' : '#000000');
-  }, [materials, selected]);
-  useEffect(() => () => {
-    materials.surface.dispose();
-    materials.depth.dispose();
-  }, [materials]);
+    surface.emissive.set(selected ? '#0f1d3a' : '#000000');
+  }, [surface, selected]);
+  useEffect(() => () => disposeLook(look), [look]);
 
   const onClick = (event: ThreeEvent<MouseEvent>) => {
     if (event.delta > CLICK_SLOP_PX || gizmoEngaged()) return; // an orbit drag, not a click
@@ -53,17 +46,17 @@ export function ObjectMesh({ object, selected, registry }: Props) {
   return (
     <mesh
       name={object.name}
-      ref={(mesh) => registry.attach(object.id, mesh, materials.uniforms)}
+      ref={(mesh) => registry.attach(object.id, mesh, look.uniforms)}
       geometry={geometry}
-      material={materials.surface}
-      customDepthMaterial={materials.depth}
+      material={surface}
+      customDepthMaterial={look.depth}
       castShadow={!isFloor}
       receiveShadow
       onClick={onClick}
       visible={!object.hidden}
     >
-      {selected && showLattice && <LatticeCage box={box} uniforms={materials.uniforms} />}
-      {!isFloor && <TrailMesh objectId={object.id} geometry={geometry} ffd={materials.uniforms} registry={registry} />}
+      {selected && showLattice && <LatticeCage box={box} uniforms={look.uniforms} />}
+      {!isFloor && <TrailMesh objectId={object.id} geometry={geometry} ffd={look.uniforms} registry={registry} />}
     </mesh>
   );
 }

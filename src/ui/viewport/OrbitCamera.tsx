@@ -1,9 +1,19 @@
 import { useThree } from '@react-three/fiber';
 import { useEffect } from 'react';
+import type { PerspectiveCamera } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { DEFAULT_CAMERA, defaultCameraView, type CameraView } from '../../render/stage';
 
 /** The running orbit controls, so a vertex drag or the gizmo can hold the camera still. */
 export const orbitControls: { current: OrbitControls | null } = { current: null };
+
+/** Where the viewport's camera stands and looks now (what an export frames), or the default. */
+export function viewportCameraView(): CameraView {
+  const controls = orbitControls.current;
+  if (!controls) return defaultCameraView();
+  const camera = controls.object as PerspectiveCamera;
+  return { position: camera.position.clone(), target: controls.target.clone(), fov: camera.fov };
+}
 
 /** Orbit (left drag), pan (right drag) and zoom (wheel) around the scene's centre. */
 export function OrbitCamera() {
@@ -13,7 +23,7 @@ export function OrbitCamera() {
   const set = useThree((state) => state.set);
   useEffect(() => {
     const controls = new OrbitControls(camera, element);
-    controls.target.set(0, 1.2, 0);
+    controls.target.set(...DEFAULT_CAMERA.target);
     controls.maxPolarAngle = Math.PI * 0.495;
     controls.minDistance = 2;
     controls.maxDistance = 40;

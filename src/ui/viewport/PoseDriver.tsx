@@ -9,8 +9,8 @@ import { useScene } from '../../store/scene-store';
 import { useStoreSubscription } from '../hooks/useStoreSubscription';
 import { recordFrameDrawn, recordFrameStart } from './frame-probe';
 import { liveContacts } from './live-contacts';
-import type { MeshRegistry } from './mesh-registry';
-import { setTrailTextureListener } from './trail-material';
+import type { MeshRegistry } from '../../render/mesh-registry';
+import { onTrailTextureLoad } from '../../render/trail-material';
 
 const MAX_FRAME_STEP = 0.1;
 
@@ -19,7 +19,7 @@ export function PoseDriver({ registry }: { registry: MeshRegistry }) {
   const wasPlaying = useRef(false);
 
   useStoreSubscription(() => invalidate(), [usePlayback, useScene]);
-  useEffect(() => setTrailTextureListener(() => invalidate()), [invalidate]);
+  useEffect(() => onTrailTextureLoad(() => invalidate()), [invalidate]);
 
   useFrame((_, delta) => {
     recordFrameStart();

@@ -2,9 +2,9 @@
 // shader. Hidden until a staging clip gives the object a trail; the pose driver shows it.
 import { useEffect, useMemo } from 'react';
 import type { BufferGeometry } from 'three';
-import type { FfdUniforms } from './ffd-material';
-import type { MeshRegistry } from './mesh-registry';
-import { createTrailMaterial } from './trail-material';
+import type { FfdUniforms } from '../../render/ffd-material';
+import type { MeshRegistry } from '../../render/mesh-registry';
+import { createTrailMaterial } from '../../render/trail-material';
 
 const noRaycast = () => {};
 

@@ -5,7 +5,8 @@ import { useUi, type GizmoMode } from '../../store/ui-store';
 import { TransformGizmo, gizmoEngaged } from './TransformGizmo';
 
 const GIZMO_NAMES: Record<GizmoMode, string> = { translate: 'Move', rotate: 'Rotate', scale: 'Scale' };
-import { MeshRegistry } from './mesh-registry';
+import { MeshRegistry } from '../../render/mesh-registry';
+import { DEFAULT_CAMERA, STAGE_BACKGROUND, configureRenderer, createStageLights } from '../../render/stage';
 import { CustomModelMesh } from './CustomModelMesh';
 import { ObjectMesh } from './ObjectMesh';
 import { OrbitCamera } from './OrbitCamera';
@@ -17,6 +18,7 @@ export function Viewport() {
   const objects = useScene((state) => state.doc.objects);
   const selectedId = useUi((state) => state.selectedObjectIds[0] ?? null);
   const [registry] = useState(() => new MeshRegistry());
+  const [lights] = useState(createStageLights);
   const selected = objects.find((o) => o.id === selectedId);
   const mode = useUi((state) => state.gizmoMode);
   const contactReadout = useRef<HTMLDivElement>(null);
@@ -43,23 +45,15 @@ export function Viewport() {
         dpr={[1, 2]}
         // preserveDrawingBuffer keeps the last frame readable (pixel checks, snapshots).
         gl={{ preserveDrawingBuffer: true, antialias: true }}
-        camera={{ position: [0, 2.8, 7.8], fov: 45, near: 0.1, far: 200 }}
+        camera={{ position: DEFAULT_CAMERA.position, fov: DEFAULT_CAMERA.fov, near: DEFAULT_CAMERA.near, far: DEFAULT_CAMERA.far }}
+        // The stage's renderer settings, as the exports and the player set them (render/stage.ts).
+        onCreated={({ gl }) => configureRenderer(gl)}
         // Path lines and vertex handles are picked within a few centimetres (world units).
         raycaster={{ params: { Line: { threshold: 0.06 }, Points: { threshold: 0.12 } } as never }}
         onPointerMissed={() => !gizmoEngaged() && useUi.getState().selectObject(null)}
       >
-        <color attach="background" args={['#eef1f5']} />
-        <hemisphereLight args={['#ffffff', '#8d8a80', 1.1]} />
-        <directionalLight
-          position={[4, 8, 5]}
-          intensity={2.2}
-          castShadow
-          shadow-mapSize={[1024, 1024]}
-          shadow-camera-left={-8}
-          shadow-camera-right={8}
-          shadow-camera-top={8}
-          shadow-camera-bottom={-8}
-        />
+        <color attach="background" args={[STAGE_BACKGROUND]} />
+        <primitive object={lights} />
         <Suspense fallback={null}>
           {objects.map((object) =>
             object.model === 'custom' && object.custom ? (

@@ -2,8 +2,8 @@
 // geometry, sharing the object's lattice uniforms so the trail deforms with it. Transparent and
 // drawn after the opaque objects (three's transparent pass); it writes no depth.
 import { Color, FrontSide, NormalBlending, RepeatWrapping, ShaderMaterial, Texture, TextureLoader, Vector3 } from 'three';
-import type { TrailTexture } from '../../engine/pose';
-import { TRAIL_FRAGMENT_GLSL, TRAIL_SHRINK, TRAIL_VERTEX_GLSL } from '../../shaders/trail.glsl';
+import type { TrailTexture } from '../engine/pose';
+import { TRAIL_FRAGMENT_GLSL, TRAIL_SHRINK, TRAIL_VERTEX_GLSL } from '../shaders/trail.glsl';
 import type { FfdUniforms } from './ffd-material';
 
 export interface TrailUniforms {
@@ -18,11 +18,18 @@ export interface TrailUniforms {
 
 const blank = new Texture();
 const textures = new Map<TrailTexture, Texture>();
-let onTextureLoad: () => void = () => {};
+const loading = new Set<Promise<unknown>>();
+const listeners = new Set<() => void>();
 
-/** Called when a trail texture has arrived (the viewport renders on demand). */
-export function setTrailTextureListener(listener: () => void): void {
-  onTextureLoad = listener;
+/** Calls `listener` whenever a trail texture arrives (the viewport renders on demand); returns the unsubscribe. */
+export function onTrailTextureLoad(listener: () => void): () => void {
+  listeners.add(listener);
+  return () => listeners.delete(listener);
+}
+
+/** Resolves once every trail texture asked for so far has arrived (or failed): an export waits for it. */
+export async function trailTexturesLoaded(): Promise<void> {
+  await Promise.all([...loading]);
 }
 
 /** A bundled Trail Texture (public/textures/trail-<name>.png), loaded once on first use. */
@@ -30,7 +37,13 @@ export function trailTexture(name: TrailTexture): Texture | null {
   if (name === 'none') return null;
   let texture = textures.get(name);
   if (!texture) {
-    texture = new TextureLoader().load(`${import.meta.env.BASE_URL}textures/trail-${name}.png`, () => onTextureLoad());
+    let settle = () => {};
+    const load = new Promise<void>((resolve) => (settle = resolve)).then(() => {
+      loading.delete(load);
+      for (const listener of listeners) listener();
+    });
+    loading.add(load);
+    texture = new TextureLoader().load(`${import.meta.env.BASE_URL}textures/trail-${name}.png`, settle, undefined, settle);
     texture.wrapS = texture.wrapT = RepeatWrapping;
     textures.set(name, texture);
   }

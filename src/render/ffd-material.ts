@@ -1,9 +1,9 @@
 // Patches three's standard material (and the depth material used for shadows) with the FFD
 // vertex chunk, so lighting and shadows keep working on the deformed mesh. Every FFD material
 // shares one shader program (customProgramCacheKey); each object differs only by its uniforms.
-import { MeshDepthMaterial, MeshStandardMaterial, RGBADepthPacking, Vector3, type Material, type WebGLProgramParametersWithUniforms } from 'three';
-import { LATTICE_FLOATS, boxSize, type LatticeBox } from '../../engine/ffd';
-import { FFD_FUNCTIONS_GLSL, FFD_UNIFORMS_GLSL } from '../../shaders/ffd.glsl';
+import { Vector3, type Material, type WebGLProgramParametersWithUniforms } from 'three';
+import { LATTICE_FLOATS, boxSize, type LatticeBox } from '../engine/ffd';
+import { FFD_FUNCTIONS_GLSL, FFD_UNIFORMS_GLSL } from '../shaders/ffd.glsl';
 
 export interface FfdUniforms {
   ffdOffsets: { value: Float32Array };
@@ -33,13 +33,4 @@ export function patch(material: Material, uniforms: FfdUniforms, withNormals: bo
     shader.vertexShader = vertex;
   };
   material.customProgramCacheKey = () => (withNormals ? 'ffd' : 'ffd-depth');
-}
-
-export function createFfdMaterials(box: LatticeBox, color: string) {
-  const uniforms = createFfdUniforms(box);
-  const surface = new MeshStandardMaterial({ color, vertexColors: true, roughness: 0.45, metalness: 0.05 });
-  patch(surface, uniforms, true);
-  const depth = new MeshDepthMaterial({ depthPacking: RGBADepthPacking });
-  patch(depth, uniforms, false);
-  return { surface, depth, uniforms };
 }

@@ -1,8 +1,8 @@
 // The viewport's map from object id to the three.js mesh and lattice uniforms that show it, so the
 // per-frame pose driver writes poses straight into them without going through React.
 import { Quaternion, type Mesh } from 'three';
-import type { Pose } from '../../engine/compile';
-import type { TrailAppearance } from '../../engine/pose';
+import type { Pose } from '../engine/compile';
+import type { TrailAppearance } from '../engine/pose';
 import type { FfdUniforms } from './ffd-material';
 import { trailTexture, type TrailUniforms } from './trail-material';
 

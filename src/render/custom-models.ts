@@ -1,6 +1,6 @@
 // Parsed custom models by content hash, parsed once per tab however many objects use them.
-import { getModel } from '../../io/model-store';
-import { parseModel, type ImportedModel } from '../../io/model-import';
+import { getModel } from '../io/model-store';
+import { parseModel, type ImportedModel } from '../io/model-import';
 
 const parsed = new Map<string, Promise<ImportedModel | undefined>>();
 

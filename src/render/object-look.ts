@@ -1,0 +1,42 @@
+// The materials an object is drawn with, patched with the FFD chunk so the lattice deforms it on
+// the GPU: the viewport's meshes and the offscreen render (exports, player) both take them from here.
+import { MeshDepthMaterial, MeshStandardMaterial, RGBADepthPacking } from 'three';
+import type { LatticeBox } from '../engine/ffd';
+import type { ImportedModel } from '../io/model-import';
+import { createFfdUniforms, patch, type FfdUniforms } from './ffd-material';
+import { PLACEHOLDER_COLOR } from './models';
+
+export interface ObjectLook {
+  surfaces: MeshStandardMaterial[];
+  depth: MeshDepthMaterial;
+  uniforms: FfdUniforms;
+}
+
+/** A bundled model in the object's colour (its vertex colours shade it). */
+export function bundledLook(box: LatticeBox, color: string): ObjectLook {
+  const uniforms = createFfdUniforms(box);
+  const surface = new MeshStandardMaterial({ color, vertexColors: true, roughness: 0.45, metalness: 0.05 });
+  patch(surface, uniforms, true);
+  return { surfaces: [surface], depth: depthMaterial(uniforms), uniforms };
+}
+
+/** A brought model in its own materials, or (null) the translucent grey of its stand-in box. */
+export function customLook(box: LatticeBox, model: ImportedModel | null): ObjectLook {
+  const uniforms = createFfdUniforms(box);
+  const surfaces = model
+    ? model.materials.map((m) => m.clone() as MeshStandardMaterial)
+    : [new MeshStandardMaterial({ color: PLACEHOLDER_COLOR, roughness: 0.8, transparent: true, opacity: 0.85 })];
+  for (const surface of surfaces) patch(surface, uniforms, true);
+  return { surfaces, depth: depthMaterial(uniforms), uniforms };
+}
+
+export function disposeLook(look: ObjectLook): void {
+  for (const surface of look.surfaces) surface.dispose();
+  look.depth.dispose();
+}
+
+function depthMaterial(uniforms: FfdUniforms): MeshDepthMaterial {
+  const depth = new MeshDepthMaterial({ depthPacking: RGBADepthPacking });
+  patch(depth, uniforms, false);
+  return depth;
+}
