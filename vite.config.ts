@@ -79,6 +79,8 @@ export default defineConfig({
         ffdCheck: here('./tests/harness/ffd-check.html'),
         // Test harness: the panels' error boundary around a panel that breaks.
         panelBoundary: here('./tests/harness/panel-boundary.html'),
+        // Test harness: reads exported videos (mediabunny) and GLBs (GLTFLoader) back in the browser.
+        exportCheck: here('./tests/harness/export-check.html'),
       },
     },
   },

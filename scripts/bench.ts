@@ -14,6 +14,10 @@ import { collisionStressInput, principlesStressInput, stressSceneInput } from '.
 import { contactMarkers } from '../src/engine/collision/sweep';
 import { CollisionWorld } from '../src/engine/collision/world';
 import { mulberry32 } from '../tests/unit/helpers/random';
+import { installFileReader, loadModelGeometry } from '../tests/unit/helpers/gltf-node';
+import { bakeScene } from '../src/export/gltf-bake';
+import { exportGlb } from '../src/export/glb';
+import type { BufferGeometry } from 'three';
 
 interface Figure { median: number; min: number; max: number }
 
@@ -274,3 +278,28 @@ console.log(`# collisions: ${demoMarkers.length} markers on the demo, ${stressMa
 const collisionEvaluate = frameGrowth(collisionDoc, (t) => evaluate(collisionDoc, t));
 const collisionBytes = Math.max(0, collisionGrowth - collisionEvaluate);
 console.log(`collision frame stress heap growth: ${collisionBytes} bytes over 10000 frames (${(collisionBytes / 10_000).toFixed(2)} per frame; evaluate's ${collisionEvaluate} bytes over the same frames subtracted)`);
+
+// glTF bake (issue 22): each demo sampled at its fps over its duration, its lattices as morph
+// targets, and written as a .glb (bake + export, the Export menu's wait); then the file's size.
+installFileReader();
+const bakeGeometries = new Map<string, BufferGeometry>();
+for (const name of ['ball', 'duck', 'hop'] as const) {
+  const doc = loadDemoScene(name);
+  for (const object of doc.objects) if (!bakeGeometries.has(object.model)) bakeGeometries.set(object.model, await loadModelGeometry(object.model));
+  const bakeOnce = async () => {
+    const baked = bakeScene(doc, (object) => ({ geometry: bakeGeometries.get(object.model)! }), { fps: doc.settings.fps, start: 0, end: doc.settings.duration });
+    return { baked, bytes: await exportGlb(baked.scene, [baked.clip]) };
+  };
+  for (let i = 0; i < 2; i++) await bakeOnce();
+  const times: number[] = [];
+  let last = await bakeOnce();
+  for (let i = 0; i < 9; i++) {
+    const start = performance.now();
+    last = await bakeOnce();
+    times.push(performance.now() - start);
+  }
+  times.sort((a, b) => a - b);
+  report(`gltf bake ${name}`, { median: times[4]!, min: times[0]!, max: times[8]! });
+  const targets = last.baked.report.objects.map((o) => `${o.id} ${o.morphTargets}`).join(', ');
+  console.log(`gltf bake ${name} glb: ${last.bytes.byteLength} bytes (${last.baked.report.frames} frames; morph targets: ${targets})`);
+}

@@ -9,20 +9,31 @@ export function serializeScene(doc: SceneDoc): string {
   return `${JSON.stringify(doc)}\n`;
 }
 
-/** `<scene name>.sway.json`, the name as written less what file systems refuse. */
-export function sceneFileName(doc: SceneDoc): string {
+/** The scene's name as written, less what file systems refuse: every file made from the scene starts with it. */
+export function fileStem(doc: SceneDoc): string {
   // eslint-disable-next-line no-control-regex
   const stem = doc.name.replace(/[\u0000-\u001f<>:"/\\|?*]+/g, ' ').replace(/\s+/g, ' ').trim().replace(/^\.+/, '').slice(0, 100);
-  return `${stem || 'Untitled'}.sway.json`;
+  return stem || 'Untitled';
+}
+
+/** `<scene name>.sway.json`. */
+export function sceneFileName(doc: SceneDoc): string {
+  return `${fileStem(doc)}.sway.json`;
+}
+
+/** Hands `blob` to the browser as a download named `name`. */
+export function downloadBlob(blob: Blob, name: string): void {
+  const url = URL.createObjectURL(blob);
+  const link = document.createElement('a');
+  link.href = url;
+  link.download = name;
+  link.click();
+  setTimeout(() => URL.revokeObjectURL(url), 0);
 }
 
 /** Downloads the scene as a file; returns the file's name. */
 export function downloadScene(doc: SceneDoc): string {
-  const url = URL.createObjectURL(new Blob([serializeScene(doc)], { type: 'application/json' }));
-  const link = document.createElement('a');
-  link.href = url;
-  link.download = sceneFileName(doc);
-  link.click();
-  setTimeout(() => URL.revokeObjectURL(url), 0);
-  return link.download;
+  const name = sceneFileName(doc);
+  downloadBlob(new Blob([serializeScene(doc)], { type: 'application/json' }), name);
+  return name;
 }

@@ -7,6 +7,7 @@ import { useScene } from '../../store/scene-store';
 import { copyLink } from '../session/session';
 import { addModelFile, isModelFile } from './add-model';
 import { SceneMenu } from './SceneMenu';
+import { ExportMenu } from '../export/ExportMenu';
 import { redoStep, undoStep } from '../history-commands';
 import { useToast } from './toast';
 
@@ -83,6 +84,7 @@ export function TopBar() {
       <SceneMenu />
       <button type="button" onClick={() => input.current?.click()}>Open…</button>
       <button type="button" onClick={saveScene} title="Save the scene as a file">Save</button>
+      <ExportMenu />
       <input
         ref={input}
         type="file"

@@ -1,0 +1,21 @@
+// The geometry of every object for the glTF bake, loaded as the viewport loads it: bundled models
+// from the app, brought ones from this browser's store (an object whose model is not here is skipped).
+import type { SceneDoc } from '../engine/schema';
+import { loadCustomModel } from '../render/custom-models';
+import { loadBundledGeometry } from '../render/models';
+import type { BakeSource, GeometryOf } from './gltf-bake';
+
+export async function loadBakeSources(doc: SceneDoc): Promise<GeometryOf> {
+  const sources = new Map<string, BakeSource | null>();
+  await Promise.all(
+    doc.objects.map(async (object) => {
+      if (object.model === 'custom' && object.custom) {
+        const model = await loadCustomModel(object.custom.hash).catch(() => undefined);
+        sources.set(object.id, model ? { geometry: model.geometry, materials: model.materials } : null);
+      } else {
+        sources.set(object.id, { geometry: await loadBundledGeometry(object.model) });
+      }
+    }),
+  );
+  return (object) => sources.get(object.id) ?? null;
+}
