@@ -174,9 +174,19 @@ export const graphSchema = z.object({
 });
 export type NodeGraph = z.infer<typeof graphSchema>;
 
+/** Where the scene is seen from when it opens, in the editor, an export or the player. */
+export const cameraSchema = z.object({
+  position: vec3,
+  target: vec3,
+  /** Vertical field of view, degrees. */
+  fov: z.number().min(10).max(120),
+});
+export type SavedCamera = z.infer<typeof cameraSchema>;
+
 export const settingsSchema = z.object({
   fps: z.number().int().min(1).max(240).default(30),
   duration: z.number().positive().max(LIMITS.durationSeconds).default(4),
+  camera: cameraSchema.optional(),
 });
 
 export const sceneSchema = z.object({

@@ -231,7 +231,7 @@ function restoreField<T>(schema: z.ZodType<T>, value: unknown, fallback: T, wher
   if (value === undefined) return fallback;
   const result = schema.safeParse(value, { reportInput: true });
   if (result.success) return result.data;
-  report.warn(`${problemOf(result.error, where)}; using ${JSON.stringify(fallback)}`);
+  report.warn(`${problemOf(result.error, where)}; ${fallback === undefined ? 'left it out' : `using ${JSON.stringify(fallback)}`}`);
   return fallback;
 }
 
@@ -243,9 +243,11 @@ function restoreSettings(value: unknown, report: Report): SceneDoc['settings'] {
     return defaults;
   }
   const shape = settingsSchema.shape;
+  const camera = restoreField(shape.camera, value.camera, undefined, ['settings', 'camera'], report);
   return {
     fps: restoreField(shape.fps, value.fps, defaults.fps, ['settings', 'fps'], report),
     duration: restoreField(shape.duration, value.duration, defaults.duration, ['settings', 'duration'], report),
+    ...(camera ? { camera } : {}),
   };
 }
 

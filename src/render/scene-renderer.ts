@@ -12,7 +12,7 @@ import type { ImportedModel } from '../io/model-import';
 import { MeshRegistry } from './mesh-registry';
 import { loadBundledGeometry, placeholderGeometry } from './models';
 import { bundledLook, customLook, disposeLook, type ObjectLook } from './object-look';
-import { cameraFor, configureRenderer, createStageLights, defaultCameraView, stageBackground, type CameraView } from './stage';
+import { cameraFor, configureRenderer, frame, createStageLights, defaultCameraView, stageBackground, type CameraView } from './stage';
 import { createTrailMaterial, trailTexture, trailTexturesLoaded } from './trail-material';
 
 /** What fills the picture behind the objects. */
@@ -42,7 +42,7 @@ export class SceneRenderer {
   private readonly renderer: WebGLRenderer;
   private readonly registry = new MeshRegistry();
   private readonly built: Built[] = [];
-  private camera: PerspectiveCamera;
+  private readonly camera: PerspectiveCamera;
   private view: CameraView;
   private width: number;
   private height: number;
@@ -94,12 +94,13 @@ export class SceneRenderer {
     this.width = width;
     this.height = height;
     this.renderer.setSize(width, height, false);
-    this.camera = cameraFor(this.view, width, height);
+    this.camera.aspect = width / height;
+    this.camera.updateProjectionMatrix();
   }
 
   setCamera(view: CameraView): void {
     this.view = view;
-    this.camera = cameraFor(view, this.width, this.height);
+    frame(this.camera, view, this.width, this.height);
   }
 
   /** The camera drawing the frames (the player's orbit moves it). */

@@ -39,10 +39,24 @@ export function defaultCameraView(): CameraView {
 /** A camera that frames `view` at the aspect of a `width` × `height` picture. */
 export function cameraFor(view: CameraView, width: number, height: number): PerspectiveCamera {
   const camera = new PerspectiveCamera(view.fov, width / height, DEFAULT_CAMERA.near, DEFAULT_CAMERA.far);
+  frame(camera, view, width, height);
+  return camera;
+}
+
+/** Points `camera` as `view` does, at the aspect of a `width` × `height` picture. */
+export function frame(camera: PerspectiveCamera, view: CameraView, width: number, height: number): void {
+  camera.fov = view.fov;
+  camera.aspect = width / height;
   camera.position.copy(view.position);
   camera.lookAt(view.target);
+  camera.updateProjectionMatrix();
   camera.updateMatrixWorld();
-  return camera;
+}
+
+/** A document's saved camera (settings.camera), or the default one. */
+export function cameraViewOf(saved: { position: readonly number[]; target: readonly number[]; fov: number } | undefined): CameraView {
+  if (!saved) return defaultCameraView();
+  return { position: new Vector3().fromArray(saved.position), target: new Vector3().fromArray(saved.target), fov: saved.fov };
 }
 
 /** The sky-and-ground fill and the key light that casts the shadows. */

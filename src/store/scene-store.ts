@@ -2,7 +2,7 @@
 // everything else (selection, zoom, messages: see ui-store) is not, and changing it never clears
 // redo. A gesture (a drag) previews edits live and lands in the history as one step.
 import { create } from 'zustand';
-import type { SceneDoc } from '../engine/schema';
+import type { SavedCamera, SceneDoc } from '../engine/schema';
 import { loadDemoScene } from '../io/demo';
 import { parseScene, type ParseResult } from '../io/restore';
 import { newSceneId } from '../io/scene-records';
@@ -84,8 +84,24 @@ export interface SceneState {
    * tab took it over), so the work goes on as a copy.
    */
   retarget(fromId: string, toId: string, name: string): void;
+  /**
+   * Keeps where the viewport's camera looks in the document (settings.camera), outside history: a
+   * view is not an edit, so undo and redo keep the camera where it is.
+   */
+  setCamera(camera: SavedCamera): void;
   dismissReport(): void;
 }
+
+/** Undo within one scene keeps the camera the scene has now (undo across scenes brings back that scene's own). */
+function cameraCarried(target: SceneDoc, targetId: string, current: SceneDoc, currentId: string): SceneDoc {
+  if (targetId !== currentId || target.settings.camera === current.settings.camera) return target;
+  const settings = { ...target.settings };
+  if (current.settings.camera) settings.camera = current.settings.camera;
+  else delete settings.camera;
+  return { ...target, settings };
+}
+
+const sameCamera = (a: SavedCamera, b: SavedCamera) => a.fov === b.fov && a.position.every((v, i) => v === b.position[i]) && a.target.every((v, i) => v === b.target[i]);
 
 const pushed = (past: HistoryEntry[], doc: SceneDoc, sceneId: string, label: string) => [...past.slice(-HISTORY_LIMIT + 1), { doc, sceneId, label }];
 
@@ -129,7 +145,7 @@ export const useScene = create<SceneState>()((set, get) => ({
     const { doc, sceneId, past, future } = get();
     const previous = past[past.length - 1];
     if (!previous) return null;
-    set({ doc: previous.doc, sceneId: previous.sceneId, past: past.slice(0, -1), future: [{ doc, sceneId, label: previous.label }, ...future] });
+    set({ doc: cameraCarried(previous.doc, previous.sceneId, doc, sceneId), sceneId: previous.sceneId, past: past.slice(0, -1), future: [{ doc, sceneId, label: previous.label }, ...future] });
     return previous.label;
   },
   redo() {
@@ -137,7 +153,7 @@ export const useScene = create<SceneState>()((set, get) => ({
     const { doc, sceneId, past, future } = get();
     const next = future[0];
     if (!next) return null;
-    set({ doc: next.doc, sceneId: next.sceneId, past: [...past, { doc, sceneId, label: next.label }], future: future.slice(1) });
+    set({ doc: cameraCarried(next.doc, next.sceneId, doc, sceneId), sceneId: next.sceneId, past: [...past, { doc, sceneId, label: next.label }], future: future.slice(1) });
     return next.label;
   },
   load(input, source) {
@@ -170,6 +186,13 @@ export const useScene = create<SceneState>()((set, get) => ({
       past: past.map(move),
       future: future.map(move),
     });
+  },
+  setCamera(camera) {
+    const { doc, gestureBase } = get();
+    if (gestureBase) return; // never in the middle of an edit's gesture
+    const saved = doc.settings.camera;
+    if (saved && sameCamera(saved, camera)) return;
+    set({ doc: { ...doc, settings: { ...doc.settings, camera } } });
   },
   dismissReport() {
     set({ loadReport: null });
