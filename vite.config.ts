@@ -75,6 +75,8 @@ export default defineConfig({
     rollupOptions: {
       input: {
         app: here('./index.html'),
+        // A shared link played full-window, without the editor (issue 23).
+        player: here('./player.html'),
         // Test harness: renders a known lattice with the real shader chunk and compares with the CPU FFD.
         ffdCheck: here('./tests/harness/ffd-check.html'),
         // Test harness: the panels' error boundary around a panel that breaks.

@@ -1,9 +1,20 @@
 // npm run bench:browser: the app at the clip limit, in the built page (dist/), as a person uses it:
 // open a 16,000-clip scene, play, scrub, undo and redo. Prints how long each took to answer and
-// the long tasks (main-thread work of 50 ms or more, which delay input) each caused.
+// the long tasks (main-thread work of 50 ms or more, which delay input) each caused. Then, in a
+// fresh page with the demo scene, a video export as a person makes it (Export ▾ → Video…, 720p,
+// the whole scene), timed from the click on Export to the download, per frame, in each format the
+// browser encodes. `node scripts/measure-limit.mjs limit` or `… export` (after `npm run build`)
+// runs one part only.
+import { stat } from 'node:fs/promises';
 import { withBuiltApp } from './built-app.mjs';
 
-await withBuiltApp(4391, measure);
+const only = process.argv[2];
+if (only !== undefined && only !== 'limit' && only !== 'export') throw new Error(`unknown part "${only}": limit or export`);
+
+await withBuiltApp(4391, async (page, url) => {
+  if (only !== 'export') await measure(page);
+  if (only !== 'limit') await measureVideoExport(page, url);
+});
 
 async function measure(page) {
   const tracks = Array.from({ length: 8 }, (_, t) => ({
@@ -58,4 +69,61 @@ async function measure(page) {
   await page.getByRole('button', { name: 'Redo' }).click();
   await sceneName('At the limit');
   await report('redo it', started, await now());
+}
+
+/** Export ▾ → Video… of the demo scene at 720p, the whole scene (4 s at 30 fps: 120 frames), per format. */
+async function measureVideoExport(page, url) {
+  // A page of its own: the clip-limit scene above is kept in that page's storage.
+  const context = await page.context().browser().newContext({ viewport: { width: 1280, height: 900 } });
+  const app = await context.newPage();
+  try {
+    await app.goto(url);
+    await app.waitForFunction(() => document.querySelector('.viewport canvas') !== null);
+    await app.waitForTimeout(1500);
+    await app.evaluate(() => {
+      window.longTasks = [];
+      new PerformanceObserver((list) => list.getEntries().forEach((entry) => window.longTasks.push([entry.startTime, entry.duration]))).observe({ type: 'longtask' });
+    });
+    for (const format of ['WebM (VP9)', 'MP4 (H.264)']) {
+      const name = `video export 720p ${format}`;
+      await app.getByRole('button', { name: 'Export ▾' }).click();
+      await app.getByRole('menuitem', { name: /^Video/ }).click();
+      const dialog = app.getByRole('dialog');
+      const close = () => dialog.getByRole('button', { name: 'Close', exact: true }).click();
+      if ((await dialog.getByLabel('Size').inputValue()) !== '720p') throw new Error('the video dialog no longer starts at 720p');
+      const whole = dialog.getByRole('radio', { name: /^Whole scene/ });
+      await whole.check();
+      // Frames: the scene's duration (named by the radio) times the frame rate, as the dialog counts them.
+      const duration = Number(/– ([\d.]+) s/.exec(await whole.evaluate((input) => input.parentElement.textContent))[1]);
+      const frames = Math.max(1, Math.round(duration * Number(await dialog.getByLabel('Frame rate').inputValue())));
+      // The Format list appears once the browser has said which encoders it has.
+      const field = dialog.getByLabel('Format');
+      const formats = await field.waitFor({ timeout: 60_000 }).then(() => field.locator('option').allTextContents(), () => []);
+      if (!formats.includes(format)) {
+        console.log(`${name}: not offered by this browser (it offers ${formats.join(', ') || 'no video format'})`);
+        await close();
+        continue;
+      }
+      await field.selectOption({ label: format });
+      const tasksFrom = await app.evaluate(() => performance.now());
+      const download = app.waitForEvent('download', { timeout: 1_800_000 });
+      const failed = dialog.locator('.export-note.error').waitFor({ timeout: 1_800_000 });
+      const started = performance.now();
+      await dialog.getByRole('button', { name: 'Export', exact: true }).click();
+      const outcome = await Promise.race([download, failed.then(() => null)]);
+      const ms = performance.now() - started;
+      if (!outcome) {
+        console.log(`${name}: failed (${await dialog.locator('.export-note.error').textContent()})`);
+        await close();
+        continue;
+      }
+      const bytes = (await stat(await outcome.path())).size;
+      await app.waitForTimeout(1500);
+      const tasks = (await app.evaluate(() => window.longTasks)).filter(([start]) => start >= tasksFrom);
+      const longest = Math.max(0, ...tasks.map(([, took]) => took));
+      console.log(`${name}: ${Math.round(ms / frames)} ms per frame (${frames} frames in ${(ms / 1000).toFixed(1)} s, ${(bytes / 1048576).toFixed(1)} MB); ${tasks.length} long tasks, longest ${Math.round(longest)} ms`);
+    }
+  } finally {
+    await context.close();
+  }
 }

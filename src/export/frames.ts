@@ -18,7 +18,7 @@ export function frameTime(range: FrameRange, n: number): number {
 
 /**
  * GIF delays are whole hundredths of a second: each frame's delay (ms, a multiple of 10) is the
- * step between rounded frame edges, so a 15 fps GIF alternates 70, 70, 60 ms and never drifts.
+ * step between rounded frame edges, so a 15 fps GIF runs 70, 60, 70 ms … and never drifts.
  */
 export function gifDelayMs(n: number, fps: number): number {
   return (Math.round(((n + 1) * 100) / fps) - Math.round((n * 100) / fps)) * 10;

@@ -28,7 +28,8 @@ export function downloadBlob(blob: Blob, name: string): void {
   link.href = url;
   link.download = name;
   link.click();
-  setTimeout(() => URL.revokeObjectURL(url), 0);
+  // Some browsers read a large download's blob after the click returns: keep it a while.
+  setTimeout(() => URL.revokeObjectURL(url), 60_000);
 }
 
 /** Downloads the scene as a file; returns the file's name. */

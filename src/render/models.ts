@@ -5,12 +5,13 @@ import { BoxGeometry, type BufferGeometry, type Mesh } from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import modelCatalog from '../engine/model-catalog.json';
 import { boxSize, type LatticeBox } from '../engine/ffd';
+import { assetUrl } from './assets';
 
 export const PLACEHOLDER_COLOR = '#9ea3ab';
 
 export function modelUrl(model: string): string {
   const file = (modelCatalog as Record<string, { file: string }>)[model]?.file ?? `models/${model}.glb`;
-  return `${import.meta.env.BASE_URL}${file}`;
+  return assetUrl(file);
 }
 
 const bundled = new Map<string, Promise<BufferGeometry>>();

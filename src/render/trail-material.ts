@@ -4,6 +4,7 @@
 import { Color, FrontSide, NormalBlending, RepeatWrapping, ShaderMaterial, Texture, TextureLoader, Vector3 } from 'three';
 import type { TrailTexture } from '../engine/pose';
 import { TRAIL_FRAGMENT_GLSL, TRAIL_SHRINK, TRAIL_VERTEX_GLSL } from '../shaders/trail.glsl';
+import { assetUrl } from './assets';
 import type { FfdUniforms } from './ffd-material';
 
 export interface TrailUniforms {
@@ -43,7 +44,7 @@ export function trailTexture(name: TrailTexture): Texture | null {
       for (const listener of listeners) listener();
     });
     loading.add(load);
-    texture = new TextureLoader().load(`${import.meta.env.BASE_URL}textures/trail-${name}.png`, settle, undefined, settle);
+    texture = new TextureLoader().load(assetUrl(`textures/trail-${name}.png`), settle, undefined, settle);
     texture.wrapS = texture.wrapT = RepeatWrapping;
     textures.set(name, texture);
   }

@@ -1,9 +1,12 @@
 // Browser harness for the export tests: reads back what Sway exported, with other people's
 // readers. A video is demuxed and decoded by mediabunny (WebCodecs); a GLB is loaded by three's
-// GLTFLoader and played by an AnimationMixer. The test hands it the downloaded bytes.
+// GLTFLoader and played by an AnimationMixer. The test hands it the downloaded bytes. It also
+// lists a scene's contact markers, for the player's contact events.
 import { ALL_FORMATS, BufferSource, CanvasSink, Input } from 'mediabunny';
 import { AnimationMixer, Box3, Vector3, type Mesh } from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { contactMarkers } from '../../src/engine/collision/sweep';
+import { parseScene } from '../../src/io/restore';
 
 export interface VideoInfo {
   duration: number;
@@ -81,6 +84,14 @@ async function glbInfo(bytes: Uint8Array, times: number[]): Promise<GlbInfo> {
   };
 }
 
-const check = { videoInfo, redInFrame, glbInfo };
+/** The timeline's contact markers of a scene, as "A–B @ start" lines in order (what a player's contact events should say). */
+function contacts(sceneJson: string): string[] {
+  const parsed = parseScene(sceneJson);
+  if (!parsed.ok) throw new Error(parsed.errors.join('; '));
+  const names = new Map(parsed.doc.objects.map((o) => [o.id, o.name]));
+  return contactMarkers(parsed.doc).map((m) => `${names.get(m.a)}–${names.get(m.b)} @ ${m.start.toFixed(3)}`);
+}
+
+const check = { videoInfo, redInFrame, glbInfo, contacts };
 (window as unknown as { __exportCheck: typeof check }).__exportCheck = check;
 document.getElementById('result')!.textContent = 'ready';

@@ -11,11 +11,12 @@ import { useScene } from '../../store/scene-store';
 import { useToast } from '../panels/toast';
 import { viewportCameraView } from '../viewport/OrbitCamera';
 import { FrameFields } from './FrameFields';
+import { EmbedExport } from './EmbedExport';
 import { GltfExport } from './GltfExport';
 import { GIF_FRAME_RATES, GIF_SIZES, VIDEO_SIZES, backgroundOf, defaultFrameSettings, formatBytes, frameProblems, rangeOf, type ExportKind, type FrameSettings } from './export-settings';
 import { useExportRun, type RunState } from './useExportRun';
 
-const TITLES: Record<ExportKind, string> = { video: 'Export video', gif: 'Export GIF', png: 'Export PNG sequence', gltf: 'Export glTF (.glb)' };
+const TITLES: Record<ExportKind, string> = { video: 'Export video', gif: 'Export GIF', png: 'Export PNG sequence', gltf: 'Export glTF (.glb)', embed: 'Embed in a web page' };
 
 export default function ExportDialog({ kind, onClose, onSwitch }: { kind: ExportKind; onClose: () => void; onSwitch: (kind: ExportKind) => void }) {
   const dialog = useRef<HTMLDialogElement>(null);
@@ -39,14 +40,20 @@ export default function ExportDialog({ kind, onClose, onSwitch }: { kind: Export
         <h2>{TITLES[kind]}</h2>
         <button type="button" aria-label={`Close ${TITLES[kind]}`} onClick={runner.running ? runner.cancel : onClose} title={runner.running ? 'Cancel the export' : undefined}>×</button>
       </div>
-      {kind === 'gltf' ? <GltfExport onClose={onClose} runner={runner} /> : <FrameExport key={kind} kind={kind} onClose={onClose} onSwitch={onSwitch} runner={runner} />}
+      {kind === 'gltf' ? (
+        <GltfExport onClose={onClose} runner={runner} />
+      ) : kind === 'embed' ? (
+        <EmbedExport onClose={onClose} />
+      ) : (
+        <FrameExport key={kind} kind={kind} onClose={onClose} onSwitch={onSwitch} runner={runner} />
+      )}
     </dialog>
   );
 }
 
 export type ExportRunner = ReturnType<typeof useExportRun>;
 
-function FrameExport({ kind, onClose, onSwitch, runner }: { kind: Exclude<ExportKind, 'gltf'>; onClose: () => void; onSwitch: (kind: ExportKind) => void; runner: ExportRunner }) {
+function FrameExport({ kind, onClose, onSwitch, runner }: { kind: Exclude<ExportKind, 'gltf' | 'embed'>; onClose: () => void; onSwitch: (kind: ExportKind) => void; runner: ExportRunner }) {
   const doc = useScene((state) => state.doc);
   const [settings, setSettings] = useState<FrameSettings>(() => defaultFrameSettings(doc, kind));
   const [palette, setPalette] = useState<'global' | 'per-frame'>('global');
@@ -79,6 +86,8 @@ function FrameExport({ kind, onClose, onSwitch, runner }: { kind: Exclude<Export
   return (
     <form
       className="export-body"
+      // The fields' problems are Sway's own sentences (export-settings.ts), not the browser's step checks.
+      noValidate
       onSubmit={(event) => {
         event.preventDefault();
         if (ready) void start();

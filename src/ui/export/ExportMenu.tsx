@@ -11,6 +11,7 @@ const ITEMS: { kind: ExportKind; label: string; hint: string }[] = [
   { kind: 'gif', label: 'GIF…', hint: 'for chats and slides' },
   { kind: 'png', label: 'PNG sequence (.zip)…', hint: 'lossless frames' },
   { kind: 'gltf', label: 'glTF (.glb)…', hint: 'for three.js, Blender, games' },
+  { kind: 'embed', label: 'Embed in a web page…', hint: 'a player and its HTML' },
 ];
 
 export function ExportMenu() {

@@ -54,6 +54,8 @@ export function GltfExport({ onClose, runner }: { onClose: () => void; runner: E
   return (
     <form
       className="export-body"
+      // The fields' problems are Sway's own sentences (export-settings.ts), not the browser's step checks.
+      noValidate
       onSubmit={(event) => {
         event.preventDefault();
         save();

@@ -4,7 +4,7 @@ import type { SceneDoc } from '../../engine/schema';
 import type { FrameRange } from '../../export/frames';
 import type { Background } from '../../render/scene-renderer';
 
-export type ExportKind = 'video' | 'gif' | 'png' | 'gltf';
+export type ExportKind = 'video' | 'gif' | 'png' | 'gltf' | 'embed';
 
 export interface SizePreset {
   label: string;
@@ -32,6 +32,7 @@ export const GIF_FRAME_RATES = [10, 15, 20, 25] as const;
 export const MAX_SIDE = 3840;
 export const MIN_SIDE = 16;
 export const MAX_FPS = 60;
+export const MAX_GIF_FPS = 50;
 
 export type BackgroundChoice = 'stage' | 'color' | 'transparent';
 
@@ -70,12 +71,15 @@ export function frameProblems(settings: FrameSettings, doc: SceneDoc, kind: Expo
   const height = side(settings.height);
   if (width) problems.width = `Width ${width}`;
   if (height) problems.height = `Height ${height}`;
-  if (!Number.isFinite(settings.fps) || settings.fps < 1 || settings.fps > MAX_FPS) problems.fps = `Frame rate must be 1–${MAX_FPS} fps`;
+  // A GIF's delays are hundredths of a second, and browsers slow down delays under 20 ms.
+  const maxFps = kind === 'gif' ? MAX_GIF_FPS : MAX_FPS;
+  if (!Number.isFinite(settings.fps) || settings.fps < 1 || settings.fps > maxFps) problems.fps = `Frame rate must be 1–${maxFps} fps`;
   if (!settings.wholeScene) {
     const duration = doc.settings.duration;
     if (!Number.isFinite(settings.start) || settings.start < 0 || settings.start >= duration) problems.start = `From must be 0 – ${duration} s, before the scene's end`;
     if (!Number.isFinite(settings.end) || settings.end > duration) problems.end = `To must be at most the scene's end, ${duration} s`;
-    else if (!problems.start && settings.end - settings.start < 1 / settings.fps) problems.end = 'To must be at least one frame after From';
+    // (0.8 − 0.77 is a hair under 1 / 30: compare in frames, with room for the rounding.)
+    else if (!problems.start && (settings.end - settings.start) * settings.fps < 1 - 1e-6) problems.end = 'To must be at least one frame after From';
   }
   return problems;
 }

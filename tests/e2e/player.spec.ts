@@ -1,0 +1,173 @@
+// <sway-player> and createPlayer (issue 23) in a plain static page: no Vite server, the built
+// dist/player/sway-player.js served by a bare Node server, as someone's own site would serve it.
+import { expect, test, type Page } from '@playwright/test';
+import { createReadStream, existsSync, statSync } from 'node:fs';
+import { createServer, type Server } from 'node:http';
+import { extname, join, normalize } from 'node:path';
+import demo from '../../src/io/demo-scene.json' with { type: 'json' };
+import { openApp } from './canvas';
+
+const DIST = process.env.SWAY_DIST ?? 'dist';
+const TYPES: Record<string, string> = { '.js': 'text/javascript', '.json': 'application/json', '.glb': 'model/gltf-binary', '.png': 'image/png', '.html': 'text/html' };
+const pages: Record<string, string> = {};
+let server: Server;
+let origin = '';
+
+test.beforeAll(async () => {
+  server = createServer((request, response) => {
+    const path = decodeURIComponent(new URL(request.url ?? '/', 'http://host').pathname);
+    if (pages[path] !== undefined) {
+      response.writeHead(200, { 'content-type': path.endsWith('.json') ? 'application/json' : 'text/html' }).end(pages[path]);
+      return;
+    }
+    // The built site under /sway/ (the player, its models and textures).
+    const file = path.startsWith('/sway/') ? normalize(join(DIST, path.slice('/sway/'.length))) : '';
+    if (!file || !file.startsWith(normalize(DIST)) || !existsSync(file) || !statSync(file).isFile()) {
+      response.writeHead(404).end('not found');
+      return;
+    }
+    response.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' });
+    createReadStream(file).pipe(response);
+  });
+  await new Promise<void>((resolve) => server.listen(0, '127.0.0.1', resolve));
+  const address = server.address();
+  origin = `http://127.0.0.1:${typeof address === 'object' && address ? address.port : 0}`;
+});
+
+test.afterAll(() => new Promise<void>((resolve) => server.close(() => resolve())));
+
+const SCRIPT = '<script type="module" src="/sway/player/sway-player.js"></script>';
+
+/** Opens a host page, failing the test on any error the page itself throws. */
+async function host(page: Page, name: string, body: string): Promise<string[]> {
+  const errors: string[] = [];
+  page.on('pageerror', (error) => errors.push(error.message));
+  pages[`/${name}.html`] = `<!doctype html><html><head><meta charset="utf-8"></head><body style="margin:0">${body}</body></html>`;
+  await page.goto(`${origin}/${name}.html`);
+  return errors;
+}
+
+/** The player's canvas, compared in the page with an image (a data: URL): the share of pixels more than 8 levels apart. */
+async function differingShare(page: Page, imageUrl: string): Promise<number> {
+  return page.evaluate(async (url) => {
+    const image = new Image();
+    image.src = url;
+    await image.decode();
+    const canvas = document.querySelector('sway-player')!.shadowRoot!.querySelector('canvas')!;
+    const read = (source: CanvasImageSource) => {
+      const copy = document.createElement('canvas');
+      copy.width = canvas.width;
+      copy.height = canvas.height;
+      const context = copy.getContext('2d')!;
+      context.drawImage(source, 0, 0, copy.width, copy.height);
+      return context.getImageData(0, 0, copy.width, copy.height).data;
+    };
+    const a = read(canvas);
+    const b = read(image);
+    let differing = 0;
+    for (let i = 0; i < a.length; i += 4) {
+      if (Math.abs(a[i]! - b[i]!) > 8 || Math.abs(a[i + 1]! - b[i + 1]!) > 8 || Math.abs(a[i + 2]! - b[i + 2]!) > 8) differing++;
+    }
+    return differing / (a.length / 4);
+  }, imageUrl);
+}
+
+test('a static page plays the demo: the frame at 0.77 s is the export\'s render of it, and seek is exact', async ({ page, context }) => {
+  test.setTimeout(90_000);
+  // The editor's render of that frame without its overlays: the PNG the exports draw, 640 × 360.
+  const editor = await context.newPage();
+  await openApp(editor);
+  await editor.getByRole('button', { name: 'Export ▾' }).click();
+  await editor.getByRole('menuitem', { name: /^PNG sequence/ }).click();
+  const dialog = editor.getByRole('dialog');
+  await dialog.getByLabel('Size').selectOption('custom');
+  await dialog.getByLabel('Width').fill('640');
+  await dialog.getByLabel('Height').fill('360');
+  await dialog.getByRole('radio', { name: 'Span' }).check();
+  await dialog.getByLabel('From (s)').fill('0.77');
+  await dialog.getByLabel('To (s)').fill('0.9');
+  const download = editor.waitForEvent('download');
+  await dialog.getByRole('button', { name: 'Export', exact: true }).click();
+  const { unzipSync } = await import('fflate');
+  const { readFile } = await import('node:fs/promises');
+  const files = unzipSync(new Uint8Array(await readFile((await (await download).path())!)));
+  // Its first frame is the scene at 0.77 s.
+  const png = files[Object.keys(files).sort()[0]!]!;
+  const exported = `data:image/png;base64,${Buffer.from(png).toString('base64')}`;
+  await editor.close();
+
+  pages['/ball.sway.json'] = JSON.stringify(demo);
+  const errors = await host(page, 'frame', `${SCRIPT}<sway-player src="/ball.sway.json" time="0.77" style="width:640px;height:360px"></sway-player>`);
+  await page.evaluate(() => customElements.whenDefined('sway-player'));
+  expect(await page.locator('sway-player').evaluate((element: HTMLElement & { ready: Promise<boolean> }) => element.ready)).toBe(true);
+  expect(await differingShare(page, exported)).toBeLessThan(0.002);
+
+  // seek is frame-exact: away and back draws the same pixels; another time draws others.
+  await page.locator('sway-player').evaluate((element: HTMLElement & { seek(t: number): void }) => element.seek(2));
+  expect(await differingShare(page, exported)).toBeGreaterThan(0.005);
+  await page.locator('sway-player').evaluate((element: HTMLElement & { seek(t: number): void }) => element.seek(0.77));
+  expect(await differingShare(page, exported)).toBe(0);
+  expect(errors).toEqual([]);
+});
+
+test('createPlayer: contact events fire at the demo\'s contacts, in order, then end', async ({ page, context }) => {
+  // The markers the editor's timeline shows, computed by the engine in the harness page.
+  const harness = await context.newPage();
+  await harness.goto('/tests/harness/export-check.html');
+  await expect(harness.locator('#result')).toHaveText('ready');
+  const expected = await harness.evaluate((json) => (window as unknown as { __exportCheck: { contacts(json: string): string[] } }).__exportCheck.contacts(json), JSON.stringify(demo));
+  await harness.close();
+  expect(expected.length).toBeGreaterThan(2);
+
+  pages['/ball.sway.json'] = JSON.stringify(demo);
+  const errors = await host(page, 'api', `<canvas id="c" style="width:320px;height:180px"></canvas>`);
+  const fired = await page.evaluate(async () => {
+    const { createPlayer } = await import('/sway/player/sway-player.js' as string);
+    const player = createPlayer(document.getElementById('c'), '/ball.sway.json', { autoplay: true, speed: 4 });
+    const seen: string[] = [];
+    player.addEventListener('contact', (event: CustomEvent) => seen.push(`${event.detail.a}–${event.detail.b} @ ${event.detail.time.toFixed(3)}`));
+    await new Promise((resolve) => player.addEventListener('end', resolve));
+    return { seen, time: player.time, duration: player.duration };
+  });
+  expect(fired.seen).toEqual(expected);
+  expect(fired.time).toBe(fired.duration);
+  expect(errors).toEqual([]);
+});
+
+test('a broken document fires error with the editor\'s message, and the host page carries on', async ({ page }) => {
+  pages['/broken.sway.json'] = '{"format": "sway-scene", "version": 1, "objects": [';
+  const errors = await host(page, 'broken', `${SCRIPT}
+    <sway-player id="file" src="/broken.sway.json" style="width:300px;height:150px"></sway-player>
+    <sway-player id="missing" src="/nowhere.sway.json" style="width:300px;height:150px"></sway-player>
+    <sway-player id="link" scene="not*a*link" style="width:300px;height:150px"></sway-player>`);
+  type Element = HTMLElement & { ready: Promise<boolean>; lastError: { message: string } | null };
+  const messages = await page.evaluate(async () => {
+    await customElements.whenDefined('sway-player');
+    return Promise.all(
+      ['file', 'missing', 'link'].map(async (id) => {
+        const element = document.getElementById(id) as Element;
+        return (await element.ready) ? 'played' : element.lastError!.message;
+      }),
+    );
+  });
+  expect(messages[0]).toMatch(/line 1, column \d+/);
+  expect(messages[1]).toBe(`(file): ${origin}/nowhere.sway.json could not be fetched (HTTP 404)`);
+  expect(messages[2]).toMatch(/^\(link\): character 4 of the scene is "\*"/);
+  // The element says so in its own box.
+  await expect(page.locator('#missing').getByRole('alert')).toContainText('This Sway scene could not be played.');
+  expect(errors).toEqual([]);
+});
+
+test('prefers-reduced-motion: an autoplaying player starts paused on its first frame', async ({ page }) => {
+  await page.emulateMedia({ reducedMotion: 'reduce' });
+  pages['/ball.sway.json'] = JSON.stringify(demo);
+  await host(page, 'calm', `${SCRIPT}<sway-player src="/ball.sway.json" autoplay loop controls style="width:320px;height:180px"></sway-player>`);
+  const player = page.locator('sway-player');
+  await page.evaluate(() => customElements.whenDefined('sway-player'));
+  expect(await player.evaluate((element: HTMLElement & { ready: Promise<boolean> }) => element.ready)).toBe(true);
+  await page.waitForTimeout(500);
+  expect(await player.evaluate((element: HTMLElement & { currentTime: number }) => element.currentTime)).toBe(0);
+  // Its own Play button starts it.
+  await player.getByRole('button', { name: 'Play' }).click();
+  await expect.poll(() => player.evaluate((element: HTMLElement & { currentTime: number }) => element.currentTime)).toBeGreaterThan(0);
+});
