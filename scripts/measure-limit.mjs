@@ -3,18 +3,53 @@
 // the long tasks (main-thread work of 50 ms or more, which delay input) each caused. Then, in a
 // fresh page with the demo scene, a video export as a person makes it (Export ▾ → Video…, 720p,
 // the whole scene), timed from the click on Export to the download, per frame, in each format the
-// browser encodes. `node scripts/measure-limit.mjs limit` or `… export` (after `npm run build`)
-// runs one part only.
+// browser encodes. Last, the player (dist/player/sway-player.js, issue 23): from a <sway-player>
+// connected to its first frame drawn. `node scripts/measure-limit.mjs limit`, `… export` or
+// `… player` (after `npm run build`) runs one part only.
 import { stat } from 'node:fs/promises';
 import { withBuiltApp } from './built-app.mjs';
 
 const only = process.argv[2];
-if (only !== undefined && only !== 'limit' && only !== 'export') throw new Error(`unknown part "${only}": limit or export`);
+if (only !== undefined && !['limit', 'export', 'player'].includes(only)) throw new Error(`unknown part "${only}": limit, export or player`);
 
 await withBuiltApp(4391, async (page, url) => {
-  if (only !== 'export') await measure(page);
-  if (only !== 'limit') await measureVideoExport(page, url);
+  if (only === undefined || only === 'limit') await measure(page);
+  if (only === undefined || only === 'export') await measureVideoExport(page, url);
+  if (only === undefined || only === 'player') await measurePlayer(page, url);
 });
+
+/**
+ * `player first frame`: the demo in a <sway-player> from the built player script, timed from the
+ * element's connection to its `ready` event (the first frame drawn). The first run fetches the
+ * models; the later ones find them in the HTTP cache, as a second player on a page would.
+ */
+async function measurePlayer(page, url) {
+  const { readFile } = await import('node:fs/promises');
+  const { gzipSync } = await import('node:zlib');
+  const script = await readFile(`${process.env.SWAY_DIST ?? 'dist'}/player/sway-player.js`);
+  console.log(`player bundle: ${(script.length / 1024).toFixed(0)} KB, ${(gzipSync(script, { level: 9 }).length / 1024).toFixed(1)} KB gzip (budget 200 KB)`);
+  const demo = await readFile('src/io/demo-scene.json', 'utf8');
+  // A page of the built site with no player on it (the harness pages define nothing).
+  await page.goto(`${url}tests/harness/ffd-check.html`);
+  const times = await page.evaluate(async (sceneJson) => {
+    await import('/player/sway-player.js');
+    const blob = URL.createObjectURL(new Blob([sceneJson], { type: 'application/json' }));
+    const runs = [];
+    for (let run = 0; run < 6; run++) {
+      const element = document.createElement('sway-player');
+      element.style.cssText = 'width: 640px; height: 360px; display: block';
+      element.setAttribute('src', blob);
+      const began = performance.now();
+      document.body.append(element);
+      if (!(await element.ready)) throw new Error(element.lastError?.message ?? 'the player failed');
+      runs.push(performance.now() - began);
+      element.remove();
+    }
+    return runs;
+  }, demo);
+  const warm = times.slice(1).sort((a, b) => a - b);
+  console.log(`player first frame: ${times[0].toFixed(0)} ms the first time (models fetched), ${warm[2].toFixed(0)} ms median after (${warm[0].toFixed(0)}–${warm[4].toFixed(0)})`);
+}
 
 async function measure(page) {
   const tracks = Array.from({ length: 8 }, (_, t) => ({

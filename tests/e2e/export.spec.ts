@@ -11,6 +11,7 @@ import type { FrameBlob, GlbInfo, VideoInfo } from '../harness/export-check';
 interface Check {
   videoInfo(bytes: Uint8Array): Promise<VideoInfo>;
   redInFrame(bytes: Uint8Array, t: number): Promise<FrameBlob>;
+  alphaInFrame(bytes: Uint8Array, t: number): Promise<{ corner: number; red: number; redPixels: number }>;
   glbInfo(bytes: Uint8Array, times: number[]): Promise<GlbInfo>;
 }
 
@@ -105,6 +106,22 @@ test('Export ▾ → Video: a WebM and an MP4 of a span, frame-exact, whose fram
   const mp4Frame = await check.call('redInFrame', mp4Bytes, 0.2 + 1 / 60);
   expect(Math.abs(mp4Frame.x - editor[0.7]!.x)).toBeLessThan(1.5);
   expect(Math.abs(mp4Frame.y - editor[0.7]!.y)).toBeLessThan(1.5);
+
+  // A transparent background is WebM with alpha: the floor and the ball opaque, the sky clear.
+  const dialog = await openExport(page, /^Video/);
+  await dialog.getByLabel('Size').selectOption('480p');
+  await dialog.getByRole('radio', { name: 'Span' }).check();
+  await dialog.getByLabel('From (s)').fill('0.5');
+  await dialog.getByLabel('To (s)').fill('0.7');
+  await dialog.getByLabel('Background').selectOption('Transparent');
+  await expect(dialog.getByText('Transparent video is WebM (VP9 with alpha).')).toBeVisible();
+  const download = page.waitForEvent('download');
+  await dialog.getByRole('button', { name: 'Export', exact: true }).click();
+  const clear = await bytesOf(await download);
+  const alpha = await check.call('alphaInFrame', clear, 0.1);
+  expect(alpha.corner).toBeLessThan(8);
+  expect(alpha.redPixels).toBeGreaterThan(200);
+  expect(alpha.red).toBeGreaterThan(240);
 });
 
 test('Export ▾ → GIF and PNG sequence: every frame, the scene\'s timing, named after the scene', async ({ page }) => {

@@ -62,6 +62,19 @@ async function redInFrame(bytes: Uint8Array, t: number): Promise<FrameBlob> {
   return { count, x: sx / count, y: sy / count };
 }
 
+/** A transparent video's frame at `t`: the alpha of its top-left corner (the background) and of the red object's pixels. */
+async function alphaInFrame(bytes: Uint8Array, t: number): Promise<{ corner: number; red: number; redPixels: number }> {
+  const input = new Input({ source: new BufferSource(bytes), formats: ALL_FORMATS });
+  const track = (await input.getPrimaryVideoTrack())!;
+  const canvas = (await new CanvasSink(track, { alpha: true }).getCanvas(t))!.canvas as HTMLCanvasElement;
+  const data = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
+  let red = 0, redPixels = 0;
+  for (let i = 0; i < data.length; i += 4) {
+    if (data[i]! > 110 && data[i]! > 2 * data[i + 1]! && data[i]! > 2 * data[i + 2]! && data[i + 3]! > 0) (redPixels++, (red += data[i + 3]!));
+  }
+  return { corner: data[3]!, red: red / redPixels, redPixels };
+}
+
 async function glbInfo(bytes: Uint8Array, times: number[]): Promise<GlbInfo> {
   const gltf = await new GLTFLoader().parseAsync(bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer, '');
   const meshes: Mesh[] = [];
@@ -92,6 +105,6 @@ function contacts(sceneJson: string): string[] {
   return contactMarkers(parsed.doc).map((m) => `${names.get(m.a)}–${names.get(m.b)} @ ${m.start.toFixed(3)}`);
 }
 
-const check = { videoInfo, redInFrame, glbInfo, contacts };
+const check = { videoInfo, redInFrame, alphaInFrame, glbInfo, contacts };
 (window as unknown as { __exportCheck: typeof check }).__exportCheck = check;
 document.getElementById('result')!.textContent = 'ready';
