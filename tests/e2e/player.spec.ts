@@ -171,3 +171,34 @@ test('prefers-reduced-motion: an autoplaying player starts paused on its first f
   await player.getByRole('button', { name: 'Play' }).click();
   await expect.poll(() => player.evaluate((element: HTMLElement & { currentTime: number }) => element.currentTime)).toBeGreaterThan(0);
 });
+
+test('Export ▾ → Embed: the HTML holds the player and the scene, the preview plays it, and the viewer link opens it full-window', async ({ page, context, baseURL }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: baseURL });
+  await openApp(page);
+  await page.getByRole('button', { name: 'Export ▾' }).click();
+  await page.getByRole('menuitem', { name: /^Embed in a web page/ }).click();
+  const dialog = page.getByRole('dialog', { name: 'Embed in a web page' });
+  // The live preview is the snippet's element, drawing the scene.
+  const preview = dialog.getByTestId('embed-preview').locator('sway-player');
+  expect(await preview.evaluate((element: HTMLElement & { ready: Promise<boolean> }) => element.ready)).toBe(true);
+  await dialog.getByRole('checkbox', { name: 'Loop' }).uncheck();
+  await dialog.getByRole('button', { name: 'Copy HTML' }).click();
+  await expect(dialog.getByRole('status')).toHaveText('HTML copied.');
+  const html = await page.evaluate(() => navigator.clipboard.readText());
+  expect(html).toMatch(new RegExp(`^<script type="module" src="${baseURL}player/sway-player.js"></script>\\n<sway-player scene="[A-Za-z0-9_-]+" autoplay controls style="width: 640px; height: 360px"></sway-player>$`));
+
+  // The snippet, pasted into a plain page of someone's site, plays.
+  const scene = /scene="([^"]+)"/.exec(html)![1]!;
+  const errors = await host(page, 'pasted', html.replace(`${baseURL}player/`, '/sway/player/'));
+  await page.evaluate(() => customElements.whenDefined('sway-player'));
+  expect(await page.locator('sway-player').evaluate((element: HTMLElement & { ready: Promise<boolean> }) => element.ready)).toBe(true);
+  expect(errors).toEqual([]);
+
+  // The viewer link: player.html plays the scene full-window, with Open in Sway.
+  await page.goto(`${baseURL}player.html#scene=${scene}`);
+  await page.evaluate(() => customElements.whenDefined('sway-player'));
+  expect(await page.locator('sway-player').evaluate((element: HTMLElement & { ready: Promise<boolean> }) => element.ready)).toBe(true);
+  await expect(page.locator('#title')).toHaveText('Bouncing ball (paper Figure 2 e–h)');
+  await page.getByRole('link', { name: 'Open in Sway' }).click();
+  await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue('Bouncing ball (paper Figure 2 e–h)');
+});

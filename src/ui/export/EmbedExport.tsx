@@ -2,7 +2,7 @@
 // scene inline, or as a file to put beside the page), copied in one click, and a live preview of
 // that very element, so what the dialog shows is what the page will.
 import { useEffect, useMemo, useRef, useState } from 'react';
-import { downloadBlob, fileStem, sceneFileName, serializeScene } from '../../io/files';
+import { downloadBlob, sceneFileName, serializeScene } from '../../io/files';
 import { encodeSceneHash, formatChars } from '../../io/share-link';
 import { defineSwayPlayer } from '../../player/sway-player-element';
 import { useScene } from '../../store/scene-store';
@@ -78,7 +78,7 @@ export function EmbedExport({ onClose }: { onClose: () => void }) {
         <textarea className="embed-snippet" readOnly rows={4} value={snippet} onFocus={(e) => e.currentTarget.select()} />
       </label>
       <PlayerPreview choices={full} hash={hash} />
-      <p className="export-note" role="status">{copied ?? `The player is one script (no React); it plays the scene as this viewport does, from ${fileStem(doc)}'s saved camera.`}</p>
+      <p className="export-note" role="status">{copied ?? 'The player is one script (no React); it plays the scene as this viewport shows it, from the camera saved with the scene.'}</p>
       <div className="export-actions">
         <button type="button" onClick={() => void copy(viewerLink(location.href, hash), 'Viewer link')}>Copy viewer link</button>
         <button type="button" onClick={onClose}>Close</button>
