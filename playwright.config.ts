@@ -4,7 +4,8 @@ import { defineConfig } from '@playwright/test';
 const PORT = Number(process.env.SWAY_E2E_PORT ?? 4319);
 // Which build to serve (two people testing at once can build to separate folders).
 const DIST = process.env.SWAY_DIST ?? 'dist';
-const PAGE_SPECS = ['keep-work.spec.ts', 'model-edges.spec.ts', 'panel-boundary.spec.ts', 'layout.spec.ts', 'keyboard.spec.ts', 'accessibility.spec.ts'];
+// The exports and the player read offscreen renders, not the viewport's timing: they share too.
+const PAGE_SPECS = ['keep-work.spec.ts', 'model-edges.spec.ts', 'panel-boundary.spec.ts', 'layout.spec.ts', 'keyboard.spec.ts', 'accessibility.spec.ts', 'export.spec.ts', 'player.spec.ts'];
 
 export default defineConfig({
   testDir: 'tests/e2e',

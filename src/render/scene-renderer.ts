@@ -6,14 +6,13 @@ import { Color, Mesh, Scene, WebGLRenderer, type BufferGeometry, type Perspectiv
 import { modelBox } from '../engine/compile';
 import { evaluate } from '../engine/evaluate';
 import { objectBox } from '../engine/model-box';
-import { TRAIL_TEXTURES } from '../engine/pose';
 import type { SceneDoc, SceneObject } from '../engine/schema';
 import type { ImportedModel } from '../io/model-import';
 import { MeshRegistry } from './mesh-registry';
 import { loadBundledGeometry, placeholderGeometry } from './models';
 import { bundledLook, customLook, disposeLook, type ObjectLook } from './object-look';
 import { cameraFor, configureRenderer, frame, createStageLights, defaultCameraView, stageBackground, type CameraView } from './stage';
-import { createTrailMaterial, trailTexture, trailTexturesLoaded } from './trail-material';
+import { createTrailMaterial, preloadTrailTextures } from './trail-material';
 
 /** What fills the picture behind the objects. */
 export type Background = { kind: 'stage' } | { kind: 'color'; color: string } | { kind: 'transparent' };
@@ -70,8 +69,7 @@ export class SceneRenderer {
     try {
       await Promise.all(doc.objects.map((object) => renderer.addObject(object, options.customModel)));
       // A trail's texture must be there before its first frame is drawn, or that frame differs.
-      for (const name of TRAIL_TEXTURES) trailTexture(name);
-      await trailTexturesLoaded();
+      await preloadTrailTextures();
     } catch (error) {
       renderer.dispose();
       throw error;

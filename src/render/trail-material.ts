@@ -2,7 +2,7 @@
 // geometry, sharing the object's lattice uniforms so the trail deforms with it. Transparent and
 // drawn after the opaque objects (three's transparent pass); it writes no depth.
 import { Color, FrontSide, NormalBlending, RepeatWrapping, ShaderMaterial, Texture, TextureLoader, Vector3 } from 'three';
-import type { TrailTexture } from '../engine/pose';
+import { TRAIL_TEXTURES, type TrailTexture } from '../engine/pose';
 import { TRAIL_FRAGMENT_GLSL, TRAIL_SHRINK, TRAIL_VERTEX_GLSL } from '../shaders/trail.glsl';
 import { assetUrl } from './assets';
 import type { FfdUniforms } from './ffd-material';
@@ -31,6 +31,12 @@ export function onTrailTextureLoad(listener: () => void): () => void {
 /** Resolves once every trail texture asked for so far has arrived (or failed): an export waits for it. */
 export async function trailTexturesLoaded(): Promise<void> {
   await Promise.all([...loading]);
+}
+
+/** Starts loading every bundled trail texture, so a staging clip's first frames already have theirs. */
+export function preloadTrailTextures(): Promise<void> {
+  for (const name of TRAIL_TEXTURES) trailTexture(name);
+  return trailTexturesLoaded();
 }
 
 /** A bundled Trail Texture (public/textures/trail-<name>.png), loaded once on first use. */

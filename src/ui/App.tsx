@@ -1,4 +1,4 @@
-import { useEffect } from 'react';
+import { Suspense, lazy, useEffect } from 'react';
 import { redoStep, undoStep } from './history-commands';
 import { LoadReport } from './panels/LoadReport';
 import { Outliner } from './panels/Outliner';
@@ -12,13 +12,15 @@ import { useSessionKeys } from './session/useSessionKeys';
 import { Inspector } from './inspector/Inspector';
 import { LibraryPanel } from './library/LibraryPanel';
 import { Timeline } from './timeline/Timeline';
-import { GraphPanel } from './graph/GraphPanel';
 import { TimelineToolbar } from './timeline/TimelineToolbar';
 import { PaneSplitter } from './panels/PaneSplitter';
 import { useUi } from '../store/ui-store';
 import { watchSceneEnd } from './timeline/scene-end';
 import { watchContacts } from './collision/contact-sweeps';
 import { Viewport } from './viewport/Viewport';
+
+// The node graph (React Flow and the curve editor) loads the first time it is opened (issue 25).
+const GraphPanel = lazy(() => import('./graph/GraphPanel').then((module) => ({ default: module.GraphPanel })));
 
 export function App() {
   useSessionKeys();
@@ -73,7 +75,13 @@ export function App() {
         {/* Across the timeline and the node graph, so that it keeps to one row with the graph open. */}
         <PanelBoundary name="timeline toolbar"><TimelineToolbar /></PanelBoundary>
         <PanelBoundary name="timeline"><Timeline /></PanelBoundary>
-        {showGraph && <PanelBoundary name="node graph"><GraphPanel /></PanelBoundary>}
+        {showGraph && (
+          <PanelBoundary name="node graph">
+            <Suspense fallback={<div className="graph-loading" role="status">Loading the node graph…</div>}>
+              <GraphPanel />
+            </Suspense>
+          </PanelBoundary>
+        )}
       </section>
       <PanelBoundary name="messages">
         <StorageNotices />

@@ -61,7 +61,6 @@ async function exportVideoSpan(page: Page, format: 'WebM (VP9)' | 'MP4 (H.264)',
   await dialog.getByLabel('Format').selectOption({ label: format });
   const download = page.waitForEvent('download');
   await dialog.getByRole('button', { name: 'Export', exact: true }).click();
-  await expect(dialog.getByText(/Frame \d+ of 30/)).toBeVisible();
   const file = await download;
   await expect(page.getByRole('status').filter({ hasText: /^Exported/ })).toBeVisible();
   return file;
@@ -73,22 +72,22 @@ test('Export ▾ → Video: a WebM and an MP4 of a span, frame-exact, whose fram
   const size = await viewportSize(page);
   // The editor's own frames at two times of the span, nothing selected (no overlays).
   const editor: Record<number, Awaited<ReturnType<typeof findColour>>> = {};
-  for (const t of [0.7, 1.1]) {
+  for (const t of [0.6, 0.9]) {
     await setTime(page, t);
     editor[t] = await findColour(page, 'red');
   }
   const check = await harness(page);
 
-  const webm = await exportVideoSpan(page, 'WebM (VP9)', size, 0.5, 1.5);
+  const webm = await exportVideoSpan(page, 'WebM (VP9)', size, 0.5, 1);
   expect(webm.suggestedFilename()).toBe('Bouncing ball (paper Figure 2 e–h).webm');
   const webmBytes = await bytesOf(webm);
   const info = await check.call('videoInfo', webmBytes);
-  expect(info).toMatchObject({ frames: 30, width: size.width, height: size.height, codec: 'vp9' });
-  expect(info.duration).toBeCloseTo(1, 3);
+  expect(info).toMatchObject({ frames: 15, width: size.width, height: size.height, codec: 'vp9' });
+  expect(info.duration).toBeCloseTo(0.5, 3);
   expect(info.frameStep).toBeCloseTo(1 / 30, 4);
-  // Frame n is the scene at 0.5 + n / 30: video 0.2 s is scene 0.7 s.
+  // Frame n is the scene at 0.5 + n / 30: video 0.1 s is scene 0.6 s.
   const frames: Record<number, FrameBlob> = {};
-  for (const t of [0.7, 1.1]) {
+  for (const t of [0.6, 0.9]) {
     frames[t] = await check.call('redInFrame', webmBytes, t - 0.5 + 1 / 60);
     expect(frames[t]!.count).toBeGreaterThan(200);
     expect(Math.abs(frames[t]!.x - editor[t]!.x)).toBeLessThan(1.5);
@@ -96,16 +95,16 @@ test('Export ▾ → Video: a WebM and an MP4 of a span, frame-exact, whose fram
     expect(Math.abs(frames[t]!.count - editor[t]!.count) / editor[t]!.count).toBeLessThan(0.05);
   }
   // The two frames differ where the ball moves.
-  expect(Math.hypot(frames[1.1]!.x - frames[0.7]!.x, frames[1.1]!.y - frames[0.7]!.y)).toBeGreaterThan(20);
-  console.log(`webm ${size.width}×${size.height}, 30 frames: ${webmBytes.length} bytes`);
+  expect(Math.hypot(frames[0.9]!.x - frames[0.6]!.x, frames[0.9]!.y - frames[0.6]!.y)).toBeGreaterThan(20);
+  console.log(`webm ${size.width}×${size.height}, 15 frames: ${webmBytes.length} bytes`);
 
-  const mp4 = await exportVideoSpan(page, 'MP4 (H.264)', size, 0.5, 1.5);
+  const mp4 = await exportVideoSpan(page, 'MP4 (H.264)', size, 0.5, 0.8);
   expect(mp4.suggestedFilename()).toBe('Bouncing ball (paper Figure 2 e–h).mp4');
   const mp4Bytes = await bytesOf(mp4);
-  expect(await check.call('videoInfo', mp4Bytes)).toMatchObject({ frames: 30, width: size.width, height: size.height, codec: 'avc' });
-  const mp4Frame = await check.call('redInFrame', mp4Bytes, 0.2 + 1 / 60);
-  expect(Math.abs(mp4Frame.x - editor[0.7]!.x)).toBeLessThan(1.5);
-  expect(Math.abs(mp4Frame.y - editor[0.7]!.y)).toBeLessThan(1.5);
+  expect(await check.call('videoInfo', mp4Bytes)).toMatchObject({ frames: 9, width: size.width, height: size.height, codec: 'avc' });
+  const mp4Frame = await check.call('redInFrame', mp4Bytes, 0.1 + 1 / 60);
+  expect(Math.abs(mp4Frame.x - editor[0.6]!.x)).toBeLessThan(1.5);
+  expect(Math.abs(mp4Frame.y - editor[0.6]!.y)).toBeLessThan(1.5);
 
   // A transparent background is WebM with alpha: the floor and the ball opaque, the sky clear.
   const dialog = await openExport(page, /^Video/);

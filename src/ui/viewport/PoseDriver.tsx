@@ -10,7 +10,7 @@ import { useStoreSubscription } from '../hooks/useStoreSubscription';
 import { recordFrameDrawn, recordFrameStart } from './frame-probe';
 import { liveContacts } from './live-contacts';
 import type { MeshRegistry } from '../../render/mesh-registry';
-import { onTrailTextureLoad } from '../../render/trail-material';
+import { onTrailTextureLoad, preloadTrailTextures } from '../../render/trail-material';
 
 const MAX_FRAME_STEP = 0.1;
 
@@ -20,6 +20,8 @@ export function PoseDriver({ registry }: { registry: MeshRegistry }) {
 
   useStoreSubscription(() => invalidate(), [usePlayback, useScene]);
   useEffect(() => onTrailTextureLoad(() => invalidate()), [invalidate]);
+  // Loaded at once, not when a staging clip first needs one (its first frames would have no texture).
+  useEffect(() => void preloadTrailTextures(), []);
 
   useFrame((_, delta) => {
     recordFrameStart();
