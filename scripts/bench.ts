@@ -13,6 +13,7 @@ import { zlibSync } from 'fflate';
 import { collisionStressInput, principlesStressInput, stressSceneInput } from '../tests/fixtures/stress-scene';
 import { contactMarkers } from '../src/engine/collision/sweep';
 import { CollisionWorld } from '../src/engine/collision/world';
+import { LatticeDeformer } from '../src/engine/collision/lattice-deformer';
 import { mulberry32 } from '../tests/unit/helpers/random';
 import { installFileReader, loadModelGeometry } from '../tests/unit/helpers/gltf-node';
 import { bakeScene } from '../src/export/gltf-bake';
@@ -164,6 +165,10 @@ const offsets = Float32Array.from({ length: LATTICE_FLOATS }, () => (random() - 
 const vertices = Float32Array.from({ length: 30_000 }, () => random() - 0.5);
 const deformed = new Float32Array(vertices.length);
 report('ffd cpu 10k vertices', measure([() => deformPositions(box, offsets, vertices, deformed)], 2, 40, 10)[0]!);
+// What the collision proxies pay each frame: the points' Bernstein weights found once (LatticeDeformer).
+const deformer = new LatticeDeformer(box, vertices);
+const deformedDoubles = new Float64Array(vertices.length);
+report('ffd cpu 10k vertices, weights precomputed', measure([() => deformer.deform(offsets, deformedDoubles)], 2, 40, 10)[0]!);
 
 // A share link that inflates to 64 MB of zeros is refused once its output passes the document limit.
 const bomb = '#scene=' + toBase64Url(zlibSync(new Uint8Array(64 * 1024 * 1024), { level: 9 }));
