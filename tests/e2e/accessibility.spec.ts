@@ -38,3 +38,26 @@ test('the demo, the node graph, a selected clip and object, the load report and 
   await page.getByRole('button', { name: 'Scene ▾' }).click();
   expect(await violations(page), 'the Scene menu open').toEqual([]);
 });
+
+test('the Export menu and its dialogs (video with a problem shown, glTF after its bake, embed with its player) have no axe violations', async ({ page }) => {
+  await open(page);
+  await page.getByRole('button', { name: 'Export ▾' }).click();
+  expect(await violations(page), 'the Export menu open').toEqual([]);
+  await page.getByRole('menuitem', { name: /^Video/ }).click();
+  const video = page.getByRole('dialog', { name: 'Export video' });
+  await video.getByLabel('Size').selectOption('custom');
+  await video.getByLabel('Width').fill('641');
+  await expect(video.getByRole('alert')).toHaveText('Width must be even for video');
+  expect(await violations(page), 'the video dialog, a field refused').toEqual([]);
+  await video.getByRole('button', { name: 'Close', exact: true }).click();
+  await page.getByRole('button', { name: 'Export ▾' }).click();
+  await page.getByRole('menuitem', { name: /^glTF/ }).click();
+  await expect(page.getByRole('dialog', { name: 'Export glTF (.glb)' }).getByRole('status')).toContainText('morph targets');
+  expect(await violations(page), 'the glTF dialog, baked').toEqual([]);
+  await page.keyboard.press('Escape');
+  await page.getByRole('button', { name: 'Export ▾' }).click();
+  await page.getByRole('menuitem', { name: /^Embed/ }).click();
+  const embed = page.getByRole('dialog', { name: 'Embed in a web page' });
+  expect(await embed.getByTestId('embed-preview').locator('sway-player').evaluate((element: HTMLElement & { ready: Promise<boolean> }) => element.ready)).toBe(true);
+  expect(await violations(page), 'the embed dialog with its player').toEqual([]);
+});
