@@ -20,8 +20,8 @@ await withBuiltApp(4391, async (page, url) => {
 
 /**
  * `player first frame`: the demo in a <sway-player> from the built player script, timed from the
- * element's connection to its `ready` event (the first frame drawn). The first run fetches the
- * models; the later ones find them in the HTTP cache, as a second player on a page would.
+ * element's connection to its `ready` event (the first frame drawn). The first run builds the
+ * models and compiles the shaders; the later ones reuse them, as a second player on a page would.
  */
 async function measurePlayer(page, url) {
   const { readFile } = await import('node:fs/promises');
@@ -48,7 +48,7 @@ async function measurePlayer(page, url) {
     return runs;
   }, demo);
   const warm = times.slice(1).sort((a, b) => a - b);
-  console.log(`player first frame: ${times[0].toFixed(0)} ms the first time (models fetched), ${warm[2].toFixed(0)} ms median after (${warm[0].toFixed(0)}–${warm[4].toFixed(0)})`);
+  console.log(`player first frame: ${times[0].toFixed(0)} ms the first time (models built, shaders compiled), ${warm[2].toFixed(0)} ms median after (${warm[0].toFixed(0)}–${warm[4].toFixed(0)})`);
 }
 
 async function measure(page) {

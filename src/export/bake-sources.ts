@@ -2,7 +2,7 @@
 // from the app, brought ones from this browser's store (an object whose model is not here is skipped).
 import type { SceneDoc } from '../engine/schema';
 import { loadCustomModel } from '../render/custom-models';
-import { loadBundledGeometry } from '../render/models';
+import { loadBundledGeometry } from '../render/fetched-models';
 import type { BakeSource, GeometryOf } from './gltf-bake';
 
 export async function loadBakeSources(doc: SceneDoc): Promise<GeometryOf> {

@@ -8,6 +8,7 @@ import { contactMarkers, type ContactMarker } from '../engine/collision/sweep';
 import type { SceneDoc, Vec3 } from '../engine/schema';
 import { SceneRenderer, type Background } from '../render/scene-renderer';
 import { cameraViewOf } from '../render/stage';
+import { builtModel } from './built-models';
 import { loadScene, type SceneSource } from './load-scene';
 
 export interface PlayerOptions {
@@ -148,7 +149,7 @@ class ScenePlayer extends EventTarget implements Player {
     }
     const doc = result.doc;
     const [width, height] = canvasSize(this.canvas);
-    const renderer = await SceneRenderer.create(doc, { canvas: this.canvas, width, height, camera: cameraViewOf(doc.settings.camera), background: this.options.background, pixelRatio: 1 });
+    const renderer = await SceneRenderer.create(doc, { canvas: this.canvas, width, height, camera: cameraViewOf(doc.settings.camera), background: this.options.background, pixelRatio: 1, bundledModel: builtModel });
     if (this.disposed) {
       renderer.dispose();
       return false;

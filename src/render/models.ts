@@ -1,8 +1,6 @@
-// The geometry each object is drawn with: a bundled model's mesh (public/models/<name>.glb), or a
-// model the user brought (by content hash, from this browser's store), or a grey box of the
-// model's size standing in for one this browser does not have.
-import { BoxGeometry, type BufferGeometry, type Mesh } from 'three';
-import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+// Where a bundled model's file is, and the grey box that stands in for a model this browser does
+// not have. (The editor fetches bundled models: fetched-models.ts; the player builds them: model-recipes.ts.)
+import { BoxGeometry, type BufferGeometry } from 'three';
 import modelCatalog from '../engine/model-catalog.json';
 import { boxSize, type LatticeBox } from '../engine/ffd';
 import { assetUrl } from './assets';
@@ -12,23 +10,6 @@ export const PLACEHOLDER_COLOR = '#9ea3ab';
 export function modelUrl(model: string): string {
   const file = (modelCatalog as Record<string, { file: string }>)[model]?.file ?? `models/${model}.glb`;
   return assetUrl(file);
-}
-
-const bundled = new Map<string, Promise<BufferGeometry>>();
-
-/** A bundled model's geometry, loaded once per page however many renders use it. */
-export function loadBundledGeometry(model: string): Promise<BufferGeometry> {
-  let entry = bundled.get(model);
-  if (!entry) {
-    entry = new GLTFLoader().loadAsync(modelUrl(model)).then((gltf) => {
-      const mesh = gltf.scene.getObjectByName(model) as Mesh | undefined;
-      if (!mesh?.geometry) throw new Error(`(model): the bundled model “${model}” holds no mesh of that name`);
-      return mesh.geometry;
-    });
-    entry.catch(() => bundled.delete(model));
-    bundled.set(model, entry);
-  }
-  return entry;
 }
 
 /** A box of the model's size, subdivided so the lattice bends it visibly. */

@@ -9,7 +9,7 @@ import { objectBox } from '../engine/model-box';
 import type { SceneDoc, SceneObject } from '../engine/schema';
 import type { ImportedModel } from '../io/model-import';
 import { MeshRegistry } from './mesh-registry';
-import { loadBundledGeometry, placeholderGeometry } from './models';
+import { placeholderGeometry } from './models';
 import { bundledLook, customLook, disposeLook, type ObjectLook } from './object-look';
 import { cameraFor, configureRenderer, frame, createStageLights, defaultCameraView, stageBackground, type CameraView } from './stage';
 import { createTrailMaterial, preloadTrailTextures } from './trail-material';
@@ -25,6 +25,8 @@ export interface SceneRendererOptions {
   background?: Background;
   camera?: CameraView;
   pixelRatio?: number;
+  /** A bundled model's geometry by name (fetched by the editor, built by the player); renders must not change it. */
+  bundledModel: (model: string) => Promise<BufferGeometry>;
   /** A brought model's parsed file by content hash; without it (or when it has none) a grey box stands in. */
   customModel?: (hash: string) => Promise<ImportedModel | undefined>;
 }
@@ -67,7 +69,7 @@ export class SceneRenderer {
   static async create(doc: SceneDoc, options: SceneRendererOptions): Promise<SceneRenderer> {
     const renderer = new SceneRenderer(doc, options);
     try {
-      await Promise.all(doc.objects.map((object) => renderer.addObject(object, options.customModel)));
+      await Promise.all(doc.objects.map((object) => renderer.addObject(object, options)));
       // A trail's texture must be there before its first frame is drawn, or that frame differs.
       await preloadTrailTextures();
     } catch (error) {
@@ -128,7 +130,7 @@ export class SceneRenderer {
     this.renderer.forceContextLoss();
   }
 
-  private async addObject(object: SceneObject, customModel: SceneRendererOptions['customModel']): Promise<void> {
+  private async addObject(object: SceneObject, { bundledModel, customModel }: SceneRendererOptions): Promise<void> {
     let geometry: BufferGeometry;
     let look: ObjectLook;
     let ownsGeometry = false;
@@ -139,7 +141,7 @@ export class SceneRenderer {
       geometry = model ? model.geometry : placeholderGeometry(box);
       ownsGeometry = !model;
     } else {
-      geometry = await loadBundledGeometry(object.model);
+      geometry = await bundledModel(object.model);
       look = bundledLook(modelBox(object.model), object.color);
     }
     const mesh = new Mesh(geometry, look.surfaces.length === 1 ? look.surfaces[0] : look.surfaces);

@@ -1,15 +1,17 @@
 // <sway-player> and createPlayer (issue 23) in a plain static page: no Vite server, the built
-// dist/player/sway-player.js served by a bare Node server, as someone's own site would serve it.
+// dist/player/sway-player.js served by a bare Node server, as someone's own site would serve it,
+// and nothing else of Sway's: the player needs no other file.
 import { expect, test, type Page } from '@playwright/test';
-import { createReadStream, existsSync, statSync } from 'node:fs';
+import { createReadStream, existsSync } from 'node:fs';
 import { createServer, type Server } from 'node:http';
-import { extname, join, normalize } from 'node:path';
+import { join } from 'node:path';
 import demo from '../../src/io/demo-scene.json' with { type: 'json' };
 import { openApp } from './canvas';
 
 const DIST = process.env.SWAY_DIST ?? 'dist';
-const TYPES: Record<string, string> = { '.js': 'text/javascript', '.json': 'application/json', '.glb': 'model/gltf-binary', '.png': 'image/png', '.html': 'text/html' };
 const pages: Record<string, string> = {};
+/** Every path a page asked the static server for (the player asks for nothing but itself). */
+const requested: string[] = [];
 let server: Server;
 let origin = '';
 
@@ -20,13 +22,14 @@ test.beforeAll(async () => {
       response.writeHead(200, { 'content-type': path.endsWith('.json') ? 'application/json' : 'text/html' }).end(pages[path]);
       return;
     }
-    // The built site under /sway/ (the player, its models and textures).
-    const file = path.startsWith('/sway/') ? normalize(join(DIST, path.slice('/sway/'.length))) : '';
-    if (!file || !file.startsWith(normalize(DIST)) || !existsSync(file) || !statSync(file).isFile()) {
+    // The built player, alone under /sway/ (its models are built in the page, its textures inline).
+    requested.push(path);
+    const file = join(DIST, 'player/sway-player.js');
+    if (path !== '/sway/player/sway-player.js' || !existsSync(file)) {
       response.writeHead(404).end('not found');
       return;
     }
-    response.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' });
+    response.writeHead(200, { 'content-type': 'text/javascript' });
     createReadStream(file).pipe(response);
   });
   await new Promise<void>((resolve) => server.listen(0, '127.0.0.1', resolve));
@@ -108,6 +111,8 @@ test('a static page plays the demo: the frame at 0.77 s is the export\'s render 
   await page.locator('sway-player').evaluate((element: HTMLElement & { seek(t: number): void }) => element.seek(0.77));
   expect(await differingShare(page, exported)).toBe(0);
   expect(errors).toEqual([]);
+  // It fetched the scene and itself, no model or texture.
+  expect(requested.filter((path) => path.startsWith('/sway/') && path !== '/sway/player/sway-player.js')).toEqual([]);
 });
 
 test('createPlayer: contact events fire at the demo\'s contacts, in order, then end', async ({ page, context }) => {

@@ -1,5 +1,5 @@
 // Checks the generated models in public/models against src/engine/model-catalog.json.
-// Regenerate with `npm run models` (scripts/generate-models.mjs).
+// Regenerate with `npm run models` (scripts/generate-models.ts, from src/render/model-recipes.ts).
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
@@ -56,5 +56,19 @@ describe.each(Object.entries(catalog as Record<string, Entry>))('%s.glb', (name,
       worst = Math.max(worst, Math.abs(n.fromBufferAttribute(normal, i).length() - 1));
     }
     expect(worst).toBeLessThan(1e-4);
+  });
+});
+
+// The player builds the bundled models from their recipes instead of fetching the GLBs: the same
+// floats, attribute by attribute, or it would draw another scene than the editor.
+describe.each(Object.entries(catalog as Record<string, Entry>))('%s built from its recipe', (name, entry) => {
+  it('is the GLB geometry exactly: positions, normals, colours and triangles', async () => {
+    const { buildBundledModel } = await import('../../src/render/model-recipes');
+    const built = buildBundledModel(name);
+    const loaded = ((await loadGlb(entry.file)).getObjectByName(name) as THREE.Mesh).geometry;
+    for (const attribute of ['position', 'normal', 'color']) {
+      expect(Array.from(built.getAttribute(attribute).array), attribute).toEqual(Array.from(loaded.getAttribute(attribute).array));
+    }
+    expect(Array.from(built.index!.array)).toEqual(Array.from(loaded.index!.array));
   });
 });

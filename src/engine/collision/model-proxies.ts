@@ -1,10 +1,10 @@
-// The bundled models' collision proxies. Each is its model built as scripts/generate-models.mjs
+// The bundled models' collision proxies. Each is its model built as src/render/model-recipes.ts
 // builds it (the same three.js primitives, placed the same way) with about a third of the
 // segments, so it has the model's shape, holes and fins included, in a tenth to two fifths of its
 // triangles; tests/unit/collision-fit.test.ts holds each within 2 % of its drawn mesh, at rest and
 // deformed.
-// (The convex hull of a few dozen extreme points the catalog carries fills a torus's hole and the
-// space between a fish's fins, and its faces, chords of the surface, sit up to 4 % inside a ball.)
+// (The convex hulls of a few dozen extreme points that the catalog once carried filled a torus's
+// hole and the space between a fish's fins, and their faces sat up to 4 % inside a ball.)
 import { BoxGeometry, BufferGeometry, CapsuleGeometry, ConeGeometry, CylinderGeometry, PlaneGeometry, SphereGeometry, TorusGeometry, Vector3 } from 'three';
 import { mergeGeometries, mergeVertices } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
 import { straddle } from './straddle';
