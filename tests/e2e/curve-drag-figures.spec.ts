@@ -1,7 +1,7 @@
 import { expect, test } from '@playwright/test';
 import { openApp } from './canvas';
 import { settledBox } from './settle';
-import { commitCount, frameAfterPointer, installFigureProbes, rendersSince } from './figure-probes';
+import { commitCount, frameAfterPointer, installFigureProbes, renderPlacesSince, rendersSince } from './figure-probes';
 
 // The figures of the node graph issue: over 30 steps of dragging a point of an Animation node's
 // curve (the fish's first Bend clip in the demo), the time from the pointer event to the frame
@@ -28,6 +28,7 @@ test('dragging a curve point in the node graph: time to the frame drawn and comp
   const latencies: number[] = [];
   const draws: number[] = [];
   const rendersPerStep: number[] = [];
+  const dragStart = await commitCount(page);
   for (let step = 0; step < 30; step++) {
     const before = await commitCount(page);
     await page.mouse.move(box.x + box.width / 2 + (step % 2) * 2, box.y + box.height * (0.55 - step * 0.012));
@@ -36,7 +37,14 @@ test('dragging a curve point in the node graph: time to the frame drawn and comp
     draws.push(draw);
     rendersPerStep.push(await rendersSince(page, before));
   }
+  const places = await renderPlacesSince(page, dragStart);
   await page.mouse.up();
+  console.log(`curve-drag renders: ${places.join('; ')}`);
+  // Only what shows this curve: its Animation node, the track's clips (both Bend clips run on the
+  // track's one cluster, so both curve lines change) and the inspector's plot of it. The viewport
+  // draws without React; the timeline, the library and the graph around the node do not render.
+  const node = await editor.evaluate((element) => element.closest('.react-flow__node')!.getAttribute('data-id'));
+  expect(places).toEqual(['Inspector', 'clip Bend «', 'clip Bend »', `graph node ${node}`]);
   const median = (list: number[]) => [...list].sort((a, b) => a - b)[15]!;
   const summary =
     `curve-drag figures: pointer→frame median ${median(latencies).toFixed(1)} ms (min ${Math.min(...latencies).toFixed(1)}, max ${Math.max(...latencies).toFixed(1)}) over 30 steps, ` +

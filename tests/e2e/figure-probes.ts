@@ -3,7 +3,7 @@
 // the fibers that re-rendered in each commit.
 import type { Page } from '@playwright/test';
 
-type ProbeWindow = { __swayFrameTimes: number[]; __swayLastPointer: number; __swayRenderCounts: number[] };
+type ProbeWindow = { __swayFrameTimes: number[]; __swayLastPointer: number; __swayRenderCounts: number[]; __swayRenderPlaces: string[][] };
 
 export async function installFigureProbes(page: Page): Promise<void> {
   await page.addInitScript(() => {
@@ -11,16 +11,45 @@ export async function installFigureProbes(page: Page): Promise<void> {
     w.__swayFrameTimes = [];
     const renders: number[] = [];
     w.__swayRenderCounts = renders;
+    // Where each rendered component is on the page (the production build's component names are
+    // minified): its first DOM element's region, a node of the graph by id, a clip by its name.
+    const places: string[][] = [];
+    w.__swayRenderPlaces = places;
     const COMPONENT_TAGS = new Set([0, 1, 11, 14, 15]);
     const PERFORMED_WORK = 1;
     type Fiber = { tag: number; flags: number; child: Fiber | null; sibling: Fiber | null; alternate: Fiber | null };
-    const walk = (fiber: Fiber | null): number => {
+    const HOST_TAGS = new Set([5, 26, 27]);
+    const placeOf = (fiber: Fiber): string => {
+      let element: Element | null = null;
+      const stack: Fiber[] = [fiber];
+      while (stack.length && !element) {
+        const next = stack.pop()!;
+        const state = (next as unknown as { stateNode: unknown }).stateNode;
+        if (HOST_TAGS.has(next.tag) && state instanceof Element) element = state;
+        else if (next.child) for (let c: Fiber | null = next.child; c; c = c.sibling) stack.push(c);
+      }
+      for (let up = (fiber as unknown as { return: Fiber | null }).return; !element && up; up = (up as unknown as { return: Fiber | null }).return) {
+        const state = (up as unknown as { stateNode: unknown }).stateNode;
+        if (HOST_TAGS.has(up.tag) && state instanceof Element) element = state;
+      }
+      if (!element) return 'viewport scene'; // react-three-fiber's own root: three.js objects, no DOM
+      const node = element.closest('.react-flow__node');
+      if (node) return `graph node ${node.getAttribute('data-id')}`;
+      const clip = element.closest('.clip');
+      if (clip) return `clip ${clip.getAttribute('aria-label')?.split(',')[0]}`;
+      const region = element.closest('[aria-label]');
+      return region ? `${region.getAttribute('aria-label')}` : element.tagName.toLowerCase();
+    };
+    const walk = (fiber: Fiber | null, where: string[]): number => {
       let count = 0;
       for (let node = fiber; node; node = node.sibling) {
         const before = node.alternate;
-        if (COMPONENT_TAGS.has(node.tag) && (!before || (node.flags & PERFORMED_WORK) !== 0)) count++;
+        if (COMPONENT_TAGS.has(node.tag) && (!before || (node.flags & PERFORMED_WORK) !== 0)) {
+          count++;
+          where.push(placeOf(node));
+        }
         // An untouched subtree keeps the very same child fibers: nothing below it rendered.
-        if (!before || node.child !== before.child) count += walk(node.child);
+        if (!before || node.child !== before.child) count += walk(node.child, where);
       }
       return count;
     };
@@ -34,7 +63,9 @@ export async function installFigureProbes(page: Page): Promise<void> {
       onPostCommitFiberRoot: () => {},
       onCommitFiberRoot: (_id: number, root: { current: Fiber }) => {
         const current = root.current;
-        renders.push(current.alternate ? walk(current.child) : -1);
+        const where: string[] = [];
+        renders.push(current.alternate ? walk(current.child, where) : -1);
+        places.push(where);
       },
     };
     window.addEventListener('pointermove', (event) => (w.__swayLastPointer = event.timeStamp), { capture: true });
@@ -47,6 +78,12 @@ export const commitCount = (page: Page) => page.evaluate(() => (window as unknow
 export async function rendersSince(page: Page, from: number): Promise<number> {
   const counts = await page.evaluate((start) => (window as unknown as ProbeWindow).__swayRenderCounts.slice(start), from);
   return counts.reduce((sum, n) => sum + Math.max(0, n), 0);
+}
+
+/** Where the components rendered in the commits since `from` are, each place once. */
+export async function renderPlacesSince(page: Page, from: number): Promise<string[]> {
+  const places = await page.evaluate((start) => (window as unknown as ProbeWindow).__swayRenderPlaces.slice(start).flat(), from);
+  return [...new Set(places)].sort();
 }
 
 /** [pointer event → frame drawn, frame start → drawn] of the first frame started after the last pointer event; then clears the frame log. */
