@@ -9,9 +9,10 @@ import { describe, expect, it } from 'vitest';
 const ROOT = resolve(__dirname, '../..');
 
 function resolveLocal(from: string, specifier: string): string | null {
-  const base = resolve(dirname(from), specifier);
+  // An asset import (`…png?inline`) is a leaf: the file itself, whatever its query.
+  const base = resolve(dirname(from), specifier.replace(/\?.*$/, ''));
   for (const candidate of [base, `${base}.ts`, `${base}.tsx`, join(base, 'index.ts')]) {
-    if (existsSync(candidate) && !candidate.endsWith('/') && /\.(ts|tsx|json)$/.test(candidate)) return candidate;
+    if (existsSync(candidate) && /\.(ts|tsx|json|png)$/.test(candidate)) return candidate;
   }
   return null;
 }
@@ -24,7 +25,7 @@ function importGraph(entry: string): { files: Set<string>; packages: Set<string>
     const file = queue.pop()!;
     if (files.has(file)) continue;
     files.add(file);
-    if (file.endsWith('.json')) continue;
+    if (!/\.tsx?$/.test(file)) continue; // JSON and images import nothing
     // Type-only imports vanish from the bundle: preProcessFile lists them too, so drop `import type` lines first.
     const source = readFileSync(file, 'utf8').replace(/^\s*(import|export) type [^;]*;/gm, '');
     for (const { fileName } of ts.preProcessFile(source, true, true).importedFiles) {
