@@ -1,11 +1,10 @@
 // Export ▾ → Video… / GIF… / PNG sequence…: a modal dialog that asks for the frames (FrameFields),
 // draws them offscreen at t = n / fps and downloads the file named after the scene. Loaded on
 // first use, with the encoders it needs.
-import { useEffect, useMemo, useRef, useState, type ReactNode } from 'react';
+import { useEffect, useMemo, useRef, useState } from 'react';
 import { exportGif } from '../../export/gif';
 import { exportPngSequence } from '../../export/png-sequence';
 import { encodableVideoFormats, exportVideo, type VideoFormat } from '../../export/video';
-import { timeLeft } from '../../export/frames';
 import { downloadBlob, fileStem } from '../../io/files';
 import { useScene } from '../../store/scene-store';
 import { useToast } from '../panels/toast';
@@ -14,7 +13,8 @@ import { FrameFields } from './FrameFields';
 import { EmbedExport } from './EmbedExport';
 import { GltfExport } from './GltfExport';
 import { GIF_FRAME_RATES, GIF_SIZES, VIDEO_SIZES, backgroundOf, defaultFrameSettings, formatBytes, frameProblems, rangeOf, type ExportKind, type FrameSettings } from './export-settings';
-import { useExportRun, type RunState } from './useExportRun';
+import { RunStatus } from './RunStatus';
+import { useExportRun, type ExportRunner } from './useExportRun';
 
 const TITLES: Record<ExportKind, string> = { video: 'Export video', gif: 'Export GIF', png: 'Export PNG sequence', gltf: 'Export glTF (.glb)', embed: 'Embed in a web page' };
 
@@ -50,8 +50,6 @@ export default function ExportDialog({ kind, onClose, onSwitch }: { kind: Export
     </dialog>
   );
 }
-
-export type ExportRunner = ReturnType<typeof useExportRun>;
 
 function FrameExport({ kind, onClose, onSwitch, runner }: { kind: Exclude<ExportKind, 'gltf' | 'embed'>; onClose: () => void; onSwitch: (kind: ExportKind) => void; runner: ExportRunner }) {
   const doc = useScene((state) => state.doc);
@@ -155,22 +153,6 @@ function FrameExport({ kind, onClose, onSwitch, runner }: { kind: Exclude<Export
       </div>
     </form>
   );
-}
-
-export function RunStatus({ state, idle }: { state: RunState; idle?: ReactNode }) {
-  if (state.phase === 'running') {
-    const p = state.progress;
-    const left = p ? timeLeft(p) : null;
-    return (
-      <div className="export-progress" aria-live="polite">
-        <progress max={p?.total ?? 1} value={p?.done ?? 0} aria-label="Export progress" />
-        <span>{p ? `Frame ${p.done} of ${p.total}${left ? ` · ${left}` : ''}` : 'Preparing…'}</span>
-      </div>
-    );
-  }
-  if (state.phase === 'failed') return <p className="export-note error" role="alert">{state.message}</p>;
-  if (state.phase === 'cancelled') return <p className="export-note" role="status">Export cancelled: nothing was saved.</p>;
-  return <>{idle}</>;
 }
 
 /** The formats this browser encodes at the chosen size, opaque and with alpha (null while checking). */

@@ -8,9 +8,9 @@ import { bakeScene, type BakeReport } from '../../export/gltf-bake';
 import { downloadBlob, fileStem } from '../../io/files';
 import { useScene } from '../../store/scene-store';
 import { useToast } from '../panels/toast';
-import type { ExportRunner } from './ExportDialog';
 import { defaultFrameSettings, formatBytes, frameProblems, rangeOf, type FrameSettings } from './export-settings';
-import { RunStatus } from './ExportDialog';
+import { RunStatus } from './RunStatus';
+import type { ExportRunner } from './useExportRun';
 
 interface Baked {
   key: string;

@@ -37,3 +37,5 @@ export function useExportRun() {
   const cancel = useCallback(() => controller.current?.abort(), []);
   return { state, run, cancel, running: state.phase === 'running' };
 }
+
+export type ExportRunner = ReturnType<typeof useExportRun>;
