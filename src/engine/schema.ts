@@ -183,6 +183,9 @@ export const cameraSchema = z.object({
 });
 export type SavedCamera = z.infer<typeof cameraSchema>;
 
+export const sameCamera = (a: SavedCamera, b: SavedCamera) =>
+  a.fov === b.fov && a.position.every((v, i) => v === b.position[i]) && a.target.every((v, i) => v === b.target[i]);
+
 export const settingsSchema = z.object({
   fps: z.number().int().min(1).max(240).default(30),
   duration: z.number().positive().max(LIMITS.durationSeconds).default(4),

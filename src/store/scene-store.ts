@@ -2,7 +2,7 @@
 // everything else (selection, zoom, messages: see ui-store) is not, and changing it never clears
 // redo. A gesture (a drag) previews edits live and lands in the history as one step.
 import { create } from 'zustand';
-import type { SavedCamera, SceneDoc } from '../engine/schema';
+import { sameCamera, type SavedCamera, type SceneDoc } from '../engine/schema';
 import { loadDemoScene } from '../io/demo';
 import { parseScene, type ParseResult } from '../io/restore';
 import { newSceneId } from '../io/scene-records';
@@ -100,8 +100,6 @@ function cameraCarried(target: SceneDoc, targetId: string, current: SceneDoc, cu
   else delete settings.camera;
   return { ...target, settings };
 }
-
-const sameCamera = (a: SavedCamera, b: SavedCamera) => a.fov === b.fov && a.position.every((v, i) => v === b.position[i]) && a.target.every((v, i) => v === b.target[i]);
 
 const pushed = (past: HistoryEntry[], doc: SceneDoc, sceneId: string, label: string) => [...past.slice(-HISTORY_LIMIT + 1), { doc, sceneId, label }];
 

@@ -5,14 +5,14 @@ import { useEffect, useMemo, useRef, useState } from 'react';
 import { exportGif } from '../../export/gif';
 import { exportPngSequence } from '../../export/png-sequence';
 import { encodableVideoFormats, exportVideo, type VideoFormat } from '../../export/video';
-import { downloadBlob, fileStem } from '../../io/files';
+import { fileStem } from '../../io/files';
 import { useScene } from '../../store/scene-store';
-import { useToast } from '../panels/toast';
 import { viewportCameraView } from '../viewport/OrbitCamera';
+import { ExportForm, saveExport } from './ExportForm';
 import { FrameFields } from './FrameFields';
 import { EmbedExport } from './EmbedExport';
 import { GltfExport } from './GltfExport';
-import { GIF_FRAME_RATES, GIF_SIZES, VIDEO_SIZES, backgroundOf, defaultFrameSettings, formatBytes, frameProblems, rangeOf, type ExportKind, type FrameSettings } from './export-settings';
+import { GIF_FRAME_RATES, GIF_SIZES, VIDEO_SIZES, backgroundOf, defaultFrameSettings, frameProblems, rangeOf, type ExportKind, type FrameSettings } from './export-settings';
 import { RunStatus } from './RunStatus';
 import { useExportRun, type ExportRunner } from './useExportRun';
 
@@ -76,21 +76,12 @@ function FrameExport({ kind, onClose, onSwitch, runner }: { kind: Exclude<Export
       return { blob: await exportPngSequence(snapshot, stem, options, hooks), name: `${stem} frames.zip` };
     });
     if (!made) return;
-    downloadBlob(made.blob, made.name);
-    useToast.getState().show(`Exported ${made.name} (${formatBytes(made.blob.size)})`);
+    saveExport(made.blob, made.name);
     onClose();
   };
 
   return (
-    <form
-      className="export-body"
-      // The fields' problems are Sway's own sentences (export-settings.ts), not the browser's step checks.
-      noValidate
-      onSubmit={(event) => {
-        event.preventDefault();
-        if (ready) void start();
-      }}
-    >
+    <ExportForm onSubmit={() => ready && void start()}>
       <FrameFields
         settings={settings}
         change={(patch) => setSettings((s) => ({ ...s, ...patch }))}
@@ -151,7 +142,7 @@ function FrameExport({ kind, onClose, onSwitch, runner }: { kind: Exclude<Export
           </>
         )}
       </div>
-    </form>
+    </ExportForm>
   );
 }
 

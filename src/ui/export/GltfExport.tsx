@@ -5,10 +5,10 @@ import { useEffect, useMemo, useState } from 'react';
 import { loadBakeSources } from '../../export/bake-sources';
 import { exportGlb } from '../../export/glb';
 import { bakeScene, type BakeReport } from '../../export/gltf-bake';
-import { downloadBlob, fileStem } from '../../io/files';
+import { fileStem } from '../../io/files';
 import { useScene } from '../../store/scene-store';
-import { useToast } from '../panels/toast';
 import { defaultFrameSettings, formatBytes, frameProblems, rangeOf, type FrameSettings } from './export-settings';
+import { ExportForm, saveExport } from './ExportForm';
 import { RunStatus } from './RunStatus';
 import type { ExportRunner } from './useExportRun';
 
@@ -45,22 +45,12 @@ export function GltfExport({ onClose, runner }: { onClose: () => void; runner: E
   const current = baked && baked.key === key ? baked : null;
   const save = () => {
     if (!current) return;
-    const name = `${fileStem(doc)}.glb`;
-    downloadBlob(new Blob([current.glb], { type: 'model/gltf-binary' }), name);
-    useToast.getState().show(`Exported ${name} (${formatBytes(current.glb.byteLength)})`);
+    saveExport(new Blob([current.glb], { type: 'model/gltf-binary' }), `${fileStem(doc)}.glb`);
     onClose();
   };
 
   return (
-    <form
-      className="export-body"
-      // The fields' problems are Sway's own sentences (export-settings.ts), not the browser's step checks.
-      noValidate
-      onSubmit={(event) => {
-        event.preventDefault();
-        save();
-      }}
-    >
+    <ExportForm onSubmit={save}>
       <fieldset className="export-fields" disabled={running}>
         <label>
           Frame rate
@@ -77,7 +67,7 @@ export function GltfExport({ onClose, runner }: { onClose: () => void; runner: E
         <button type="button" onClick={onClose}>Close</button>
         <button type="submit" className="primary" disabled={!current || running}>Save .glb</button>
       </div>
-    </form>
+    </ExportForm>
   );
 }
 

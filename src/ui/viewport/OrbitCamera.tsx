@@ -2,7 +2,7 @@ import { useThree } from '@react-three/fiber';
 import { useEffect } from 'react';
 import type { PerspectiveCamera } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
-import type { SavedCamera } from '../../engine/schema';
+import { sameCamera, type SavedCamera } from '../../engine/schema';
 import { cameraViewOf, defaultCameraView, type CameraView } from '../../render/stage';
 import { useScene } from '../../store/scene-store';
 
@@ -55,8 +55,7 @@ export function OrbitCamera() {
       const saved = state.doc.settings.camera;
       if (saved === previous.doc.settings.camera) return;
       // The document's camera changed without an orbit here (another scene opened): show it.
-      const shown = savedCameraOf(controls);
-      if (!saved || JSON.stringify(saved) !== JSON.stringify(shown)) show(saved);
+      if (!saved || !sameCamera(saved, savedCameraOf(controls))) show(saved);
     });
     const onChange = () => invalidate();
     const onEnd = () => useScene.getState().setCamera(savedCameraOf(controls));
