@@ -23,6 +23,7 @@ export class SwayPlayerElement extends HTMLElement {
   private readonly canvas = document.createElement('canvas');
   private readonly root: ShadowRoot;
   private controlsBar: HTMLDivElement | null = null;
+  private scrubberFrame = 0;
   private observers: { disconnect(): void }[] = [];
   private onScreen = true;
   /** Whether playback is wanted (autoplay or play()); visibility may still hold it paused. */
@@ -173,9 +174,16 @@ export class SwayPlayerElement extends HTMLElement {
     const player = this.player;
     if (!bar || !player) return;
     const [button, scrubber] = bar.children as unknown as [HTMLButtonElement, HTMLInputElement];
-    button.textContent = player.playing ? 'Pause' : 'Play';
-    button.setAttribute('aria-label', player.playing ? 'Pause' : 'Play');
-    if (!player.playing || Math.abs(Number(scrubber.value) - player.time) > 0.05) scrubber.value = String(player.time);
+    const label = player.playing ? 'Pause' : 'Play';
+    if (button.textContent !== label) button.textContent = label;
+    scrubber.value = String(player.time);
+    // While it plays, the scrubber follows the time once a frame (the player sends no event per frame).
+    if (player.playing && !this.scrubberFrame) {
+      this.scrubberFrame = requestAnimationFrame(() => {
+        this.scrubberFrame = 0;
+        this.updateControls();
+      });
+    }
   }
 }
 

@@ -207,3 +207,16 @@ test('Export ▾ → Embed: the HTML holds the player and the scene, the preview
   await page.getByRole('link', { name: 'Open in Sway' }).click();
   await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue('Bouncing ball (paper Figure 2 e–h)');
 });
+
+test('the controls\' scrubber follows the time while the player plays', async ({ page }) => {
+  pages['/ball.sway.json'] = JSON.stringify(demo);
+  await host(page, 'scrub', `${SCRIPT}<sway-player src="/ball.sway.json" autoplay loop controls style="width:320px;height:180px"></sway-player>`);
+  const player = page.locator('sway-player');
+  await page.evaluate(() => customElements.whenDefined('sway-player'));
+  expect(await player.evaluate((element: HTMLElement & { ready: Promise<boolean> }) => element.ready)).toBe(true);
+  const scrubber = player.getByRole('slider', { name: 'Time' });
+  await expect.poll(async () => Number(await scrubber.inputValue())).toBeGreaterThan(0.5);
+  await player.getByRole('button', { name: 'Pause' }).click();
+  const held = Number(await scrubber.inputValue());
+  expect(Math.abs(held - (await player.evaluate((element: HTMLElement & { currentTime: number }) => element.currentTime)))).toBeLessThan(0.05);
+});
