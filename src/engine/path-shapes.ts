@@ -4,17 +4,17 @@
 // shape are never trusted). Shapes lie in the ground (XZ) plane around their position, the helix
 // rising along +Y, the line and the bounce along X), then turn by their rotation (degrees, XYZ like objects).
 import { Euler, Vector3 } from 'three';
-import { z } from 'zod';
+import { z } from 'zod/mini';
 import { MAX_COORDINATE, rangedVec3, vec3, type Vec3 } from './schema-parts';
 
-const size = (fallback: number) => z.number().min(0.01).max(1000).default(fallback);
-const angle = (fallback: number) => z.number().min(-720).max(720).default(fallback);
-const count = (min: number, max: number, fallback: number) => z.number().int().min(min).max(max).default(fallback);
+const size = (fallback: number) => z._default(z.number().check(z.minimum(0.01), z.maximum(1000)), fallback);
+const angle = (fallback: number) => z._default(z.number().check(z.minimum(-720), z.maximum(720)), fallback);
+const count = (min: number, max: number, fallback: number) => z._default(z.int().check(z.minimum(min), z.maximum(max)), fallback);
 const placement = {
   /** The shape's centre (a line's midpoint, a helix's base centre). */
-  position: vec3.default([0, 0, 0]),
+  position: z._default(vec3, [0, 0, 0]),
   /** Euler angles in degrees, XYZ order. */
-  rotation: rangedVec3(-720, 720).default([0, 0, 0]),
+  rotation: z._default(rangedVec3(-720, 720), [0, 0, 0]),
 };
 
 export const shapeSchema = z.discriminatedUnion('kind', [
@@ -24,7 +24,7 @@ export const shapeSchema = z.discriminatedUnion('kind', [
   z.object({ kind: z.literal('arc'), ...placement, radius: size(1.5), startAngle: angle(0), endAngle: angle(180) }),
   z.object({ kind: z.literal('ellipse'), ...placement, radiusX: size(2), radiusZ: size(1) }),
   z.object({ kind: z.literal('rectangle'), ...placement, width: size(3), depth: size(2) }),
-  z.object({ kind: z.literal('helix'), ...placement, radius: size(1), height: size(3), turns: z.number().min(0.1).max(50).default(3) }),
+  z.object({ kind: z.literal('helix'), ...placement, radius: size(1), height: size(3), turns: z._default(z.number().check(z.minimum(0.1), z.maximum(50)), 3) }),
   z.object({ kind: z.literal('line'), ...placement, length: size(3) }),
   z.object({
     kind: z.literal('bounce'),
@@ -33,7 +33,7 @@ export const shapeSchema = z.discriminatedUnion('kind', [
     /** The first hop's height. */
     height: size(1.5),
     /** The share of its height each hop keeps from the one before (a coefficient of restitution squared). */
-    keep: z.number().min(0.05).max(1).default(0.5),
+    keep: z._default(z.number().check(z.minimum(0.05), z.maximum(1)), 0.5),
     length: size(4),
   }),
 ]);

@@ -1,7 +1,7 @@
 // Leaves out of a document every value that equals its schema default, so a link carries only what
 // the author chose. parseScene puts the defaults back, so compacting loses nothing. The walk reads
 // the zod schemas themselves, so a field added to the schema with a default is compacted for free.
-import type { z } from 'zod';
+import type { z } from 'zod/mini';
 import { runningCluster } from '../engine/cluster';
 import { clipParamsSchema } from '../engine/registry';
 import { sceneSchema, type SceneDoc } from '../engine/schema';
@@ -11,13 +11,13 @@ const OMIT = Symbol('omit');
 interface Def {
   type: string;
   defaultValue?: unknown;
-  innerType?: z.ZodType;
-  shape?: Record<string, z.ZodType>;
-  element?: z.ZodType;
-  options?: z.ZodType[];
+  innerType?: z.ZodMiniType;
+  shape?: Record<string, z.ZodMiniType>;
+  element?: z.ZodMiniType;
+  options?: z.ZodMiniType[];
 }
 
-const defOf = (schema: z.ZodType) => (schema as unknown as { def: Def }).def;
+const defOf = (schema: z.ZodMiniType) => (schema as unknown as { def: Def }).def;
 
 function equal(a: unknown, b: unknown): boolean {
   if (a === b) return true;
@@ -29,7 +29,7 @@ function equal(a: unknown, b: unknown): boolean {
   return ka.every((k) => equal((a as Record<string, unknown>)[k], (b as Record<string, unknown>)[k]));
 }
 
-function strip(schema: z.ZodType, value: unknown): unknown {
+function strip(schema: z.ZodMiniType, value: unknown): unknown {
   const def = defOf(schema);
   switch (def.type) {
     case 'default':

@@ -1,6 +1,6 @@
 // Turns zod issues into one-line messages that name the JSON path, e.g.
 // `tracks[2].clips[0].duration: expected a positive number, got -3`.
-import type { z } from 'zod';
+import type { z } from 'zod/mini';
 
 export type JsonPath = ReadonlyArray<PropertyKey>;
 
@@ -52,30 +52,38 @@ function got(issue: Issue): string {
   return `got ${describeValue(issue.input)}`;
 }
 
-export function formatIssue(issue: Issue, prefix: JsonPath = []): string {
-  const where = formatPath([...prefix, ...issue.path]);
+/** What is wrong, without where: `expected a positive number, got -3`. */
+export function issueText(issue: Issue): string {
   switch (issue.code) {
     case 'invalid_type': {
       const received = (issue as { received?: string }).received;
       const value = received === 'NaN' || received === 'Infinity' || received === '-Infinity' ? received : describeValue(issue.input);
-      return `${where}: expected ${TYPE_NAMES[issue.expected] ?? issue.expected}, got ${value}`;
+      return `expected ${TYPE_NAMES[issue.expected] ?? issue.expected}, got ${value}`;
     }
     case 'too_small':
-      return `${where}: expected ${bound(issue, true)}, ${got(issue)}`;
+      return `expected ${bound(issue, true)}, ${got(issue)}`;
     case 'too_big':
-      return `${where}: expected ${bound(issue, false)}, ${got(issue)}`;
+      return `expected ${bound(issue, false)}, ${got(issue)}`;
     case 'invalid_value':
-      return `${where}: expected ${issue.values.map((v) => JSON.stringify(v)).join(' or ')}, ${got(issue)}`;
+      return `expected ${issue.values.map((v) => JSON.stringify(v)).join(' or ')}, ${got(issue)}`;
     case 'invalid_union': {
       const options = (issue as { options?: unknown[] }).options;
-      if (options) return `${where}: expected ${options.map((v) => JSON.stringify(v)).join(' or ')}, ${got(issue)}`;
-      return `${where}: ${issue.message}`;
+      if (options) return `expected ${options.map((v) => JSON.stringify(v)).join(' or ')}, ${got(issue)}`;
+      return issue.message;
     }
+    case 'invalid_key':
+      // A record's key (a parameter's name) that its schema refuses.
+      return `a name that is not allowed: ${issue.issues.map((inner) => issueText(inner as Issue)).join('; ')}`;
     case 'invalid_format':
-      return `${where}: ${issue.message}, ${got(issue)}`;
+      return `${issue.message}, ${got(issue)}`;
     case 'not_multiple_of':
-      return `${where}: expected a whole number, ${got(issue)}`;
+      return `expected a whole number, ${got(issue)}`;
+    // Refinements, each with its own message (zod/mini carries no locale, so nothing else reaches here in words).
     default:
-      return `${where}: ${issue.message}`;
+      return issue.message;
   }
+}
+
+export function formatIssue(issue: Issue, prefix: JsonPath = []): string {
+  return `${formatPath([...prefix, ...issue.path])}: ${issueText(issue)}`;
 }

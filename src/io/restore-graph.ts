@@ -1,7 +1,7 @@
 // Restoring a node graph element by element (after Excalidraw's restore): a bad node or edge is
 // dropped with a warning naming it and why, and the rest of the graph loads. Edges are checked
 // once node ids are unique, by the same connection rules the editor applies (engine/graph-rules).
-import { z } from 'zod';
+import { z } from 'zod/mini';
 import { connectionProblem, edgeIntoInput } from '../engine/graph-rules';
 import { graphEdgeSchema, graphNodeSchema, graphSchema, LIMITS, type GraphEdge, type NodeGraph } from '../engine/schema';
 import { formatIssue, type JsonPath } from './issue-messages';
@@ -9,16 +9,16 @@ import { formatIssue, type JsonPath } from './issue-messages';
 type Warn = (message: string) => void;
 
 /** The graph with its nodes and edges unread: each is restored on its own. */
-export const graphShellSchema = graphSchema.extend({
-  nodes: z.array(z.unknown()).max(LIMITS.graphNodes),
-  edges: z.array(z.unknown()).max(LIMITS.graphNodes * 4),
+export const graphShellSchema = z.extend(graphSchema, {
+  nodes: z.array(z.unknown()).check(z.maxLength(LIMITS.graphNodes)),
+  edges: z.array(z.unknown()).check(z.maxLength(LIMITS.graphNodes * 4)),
 });
 export type GraphShell = z.infer<typeof graphShellSchema>;
 
 /** A graph whose edges are still raw: they are checked after node ids are made unique. */
 export type GraphWithRawEdges = Omit<NodeGraph, 'edges'> & { edges: unknown[] };
 
-function firstProblem(error: z.ZodError, where: JsonPath): string {
+function firstProblem(error: z.core.$ZodError, where: JsonPath): string {
   const [first, ...rest] = error.issues;
   return `${formatIssue(first!, where)}${rest.length ? ` (and ${rest.length} more problem${rest.length === 1 ? '' : 's'})` : ''}`;
 }

@@ -6,7 +6,7 @@
 // else loads: each element (object, group, path, graph, track, clip) is restored on its own, and
 // one that cannot be repaired is dropped with a warning naming it and why, while the rest of the
 // scene loads.
-import { z } from 'zod';
+import { z } from 'zod/mini';
 import { resolveTrackCluster } from '../engine/cluster';
 import { shapeCorners, shapePoints } from '../engine/path-shapes';
 import { clipParamsSchema, isStylization, STYLIZATIONS } from '../engine/registry';
@@ -77,13 +77,13 @@ class Report {
 
 // The hard limits of a document, checked before any element is read: a list over its limit
 // refuses the document whole (zod checks a list's length before it reads the elements).
-const list = (max: number) => z.array(z.unknown()).max(max);
+const list = (max: number) => z.array(z.unknown()).check(z.maxLength(max));
 const skeletonSchema = z.object({
   objects: list(LIMITS.objects),
-  groups: list(LIMITS.groups).default([]),
-  paths: list(LIMITS.paths).default([]),
-  graphs: list(LIMITS.graphs).default([]),
-  tracks: list(LIMITS.tracks).default([]),
+  groups: z._default(list(LIMITS.groups), []),
+  paths: z._default(list(LIMITS.paths), []),
+  graphs: z._default(list(LIMITS.graphs), []),
+  tracks: z._default(list(LIMITS.tracks), []),
 });
 const NESTED_LIMITS: readonly [list: 'groups' | 'paths' | 'graphs' | 'tracks', key: string, max: number][] = [
   ['groups', 'members', LIMITS.objects],
@@ -139,7 +139,7 @@ function parseUnsafe(input: unknown): ParseResult {
 
   const report = new Report();
   const top = migrated.doc;
-  const name = safeName(restoreField(z.string().max(LIMITS.nameLength), top.name, 'Untitled', ['name'], report), 'name', report);
+  const name = safeName(restoreField(z.string().check(z.maxLength(LIMITS.nameLength)), top.name, 'Untitled', ['name'], report), 'name', report);
   const settings = restoreSettings(top.settings, report);
   // A collider flag that is not a boolean is put back to its default, not a reason to lose the object.
   const objectInputs = lists.objects.map((raw, index) =>
@@ -216,7 +216,7 @@ function fail(errors: string[]): ParseResult {
 const isRecord = (value: unknown): value is Record<string, unknown> => typeof value === 'object' && value !== null && !Array.isArray(value);
 
 /** One problem line for a failed element: its first issue, and how many more there were. */
-function problemOf(error: z.ZodError, where: JsonPath): string {
+function problemOf(error: z.core.$ZodError, where: JsonPath): string {
   const [first, ...rest] = error.issues;
   const more = rest.length ? ` (and ${rest.length} more problem${rest.length === 1 ? '' : 's'})` : '';
   return `${formatIssue(first!, where)}${more}`;
@@ -227,7 +227,7 @@ function labelOf(kind: string, raw: unknown): string {
   return `${kind}${id}`;
 }
 
-function restoreField<T>(schema: z.ZodType<T>, value: unknown, fallback: T, where: JsonPath, report: Report): T {
+function restoreField<T>(schema: z.ZodMiniType<T>, value: unknown, fallback: T, where: JsonPath, report: Report): T {
   if (value === undefined) return fallback;
   const result = schema.safeParse(value, { reportInput: true });
   if (result.success) return result.data;
@@ -252,7 +252,7 @@ function restoreSettings(value: unknown, report: Report): SceneDoc['settings'] {
 }
 
 /** Restores each element of a list on its own; one that does not validate is dropped with a warning. */
-function restoreList<T>(schema: z.ZodType<T>, raws: readonly unknown[], listName: string, kind: string, report: Report): Entry<T>[] {
+function restoreList<T>(schema: z.ZodMiniType<T>, raws: readonly unknown[], listName: string, kind: string, report: Report): Entry<T>[] {
   const entries: Entry<T>[] = [];
   raws.forEach((raw, index) => {
     const result = schema.safeParse(raw, { reportInput: true });
@@ -274,7 +274,7 @@ function restoreGroupMembers(doc: SceneDoc, groups: readonly Entry<SceneDoc['gro
   }
 }
 
-const trackShellSchema = trackSchema.extend({ stylization: z.string(), clips: z.array(z.unknown()) });
+const trackShellSchema = z.extend(trackSchema, { stylization: z.string(), clips: z.array(z.unknown()) });
 
 /**
  * A track with its clips: dropped whole when its stylization is unknown, its target is missing or
@@ -338,10 +338,10 @@ function restoreTrack(doc: SceneDoc, raw: unknown, index: number, report: Report
 
 /** The parameters of a clip whose cluster is incomplete: a few plain values, none nested deeper than a vector. */
 const MAX_LOOSE_PARAMS = 32;
-const looseValue = z.union([z.number(), z.boolean(), z.string().max(LIMITS.nameLength), z.array(z.number()).max(4)]);
-const looseParamsSchema = z.record(z.string().max(64), looseValue).refine((params) => Object.keys(params).length <= MAX_LOOSE_PARAMS, `expected at most ${MAX_LOOSE_PARAMS} parameters`);
+const looseValue = z.union([z.number(), z.boolean(), z.string().check(z.maxLength(LIMITS.nameLength)), z.array(z.number()).check(z.maxLength(4))]);
+const looseParamsSchema = z.record(z.string().check(z.maxLength(64)), looseValue).check(z.refine((params) => Object.keys(params).length <= MAX_LOOSE_PARAMS, `expected at most ${MAX_LOOSE_PARAMS} parameters`));
 
-function restoreClip(paramsSchema: z.ZodObject | null, raw: unknown, where: JsonPath, report: Report): Clip | null {
+function restoreClip(paramsSchema: z.ZodMiniObject | null, raw: unknown, where: JsonPath, report: Report): Clip | null {
   const result = clipSchema.safeParse(raw, { reportInput: true });
   if (!result.success) {
     report.warn(`${problemOf(result.error, where)}; dropped ${labelOf('clip', raw)}`);
@@ -372,7 +372,7 @@ const CLAMP_ATTEMPTS = 4;
  * anything is copied (so a deeply nested stray value costs nothing); numbers out of range are
  * clamped to the limit with a warning; anything else fails.
  */
-function restoreParams(schema: z.ZodObject, params: ClipParams, where: JsonPath, report: Report): { ok: true; value: ClipParams } | { ok: false; problem: string } {
+function restoreParams(schema: z.ZodMiniObject, params: ClipParams, where: JsonPath, report: Report): { ok: true; value: ClipParams } | { ok: false; problem: string } {
   // Known keys only, one level copied (parameters are at most vectors), so clamping never writes
   // into the caller's input.
   let candidate: Record<string, unknown> = {};

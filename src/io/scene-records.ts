@@ -2,7 +2,8 @@
 // scene record and its Recent-scenes entry look like, when a write goes ahead and when it is
 // refused, which record a tab reopens. scene-storage.ts runs them inside IndexedDB transactions;
 // the session decides with them which record to write. Nothing here touches a browser API.
-import { z } from 'zod';
+import { z } from 'zod/mini';
+import { issueText } from './issue-messages';
 import { LIMITS, type SceneDoc } from '../engine/schema';
 import { MAX_DOCUMENT_BYTES } from './restore';
 
@@ -22,16 +23,16 @@ export interface SceneEntry {
 
 export const newSceneId = () => `s-${Date.now().toString(36)}-${Math.random().toString(36).slice(2, 8)}`;
 
-const count = z.number().int().min(0).max(1e7);
+const count = z.int().check(z.minimum(0), z.maximum(1e7));
 // Records written before revisions existed (database version 2) have neither revision nor seq.
 const entrySchema = z.object({
-  id: z.string().min(1).max(200),
-  name: z.string().max(LIMITS.nameLength * 4),
-  savedAt: z.number().refine(Number.isFinite, 'expected a finite number'),
-  revision: count.default(0),
-  seq: count.default(0),
-  objects: count.optional(),
-  clips: count.optional(),
+  id: z.string().check(z.minLength(1), z.maxLength(200)),
+  name: z.string().check(z.maxLength(LIMITS.nameLength * 4)),
+  savedAt: z.number().check(z.refine(Number.isFinite, 'expected a finite number')),
+  revision: z._default(count, 0),
+  seq: z._default(count, 0),
+  objects: z.optional(count),
+  clips: z.optional(count),
 });
 
 export type Checked<T> = { ok: true; value: T } | { ok: false; reason: string };
@@ -44,12 +45,12 @@ const FIELD_WORDS: Record<string, string> = { id: 'its id', name: 'its name', sa
 /** A Recent-scenes entry read from storage, validated like a scene file (it may be anything). */
 export function checkEntry(raw: unknown): Checked<SceneEntry> {
   if (typeof raw !== 'object' || raw === null || Array.isArray(raw)) return { ok: false, reason: `the entry is ${describe(raw)}, not a scene entry` };
-  const parsed = entrySchema.safeParse(raw);
+  const parsed = entrySchema.safeParse(raw, { reportInput: true });
   if (parsed.success) return { ok: true, value: stripUnknown(parsed.data) };
   const issue = parsed.error.issues[0]!;
   const field = String(issue.path[0] ?? '');
   const value = (raw as Record<string, unknown>)[field];
-  return { ok: false, reason: `${FIELD_WORDS[field] ?? field} is ${value === undefined ? 'missing' : describe(value)} (${issue.message})` };
+  return { ok: false, reason: `${FIELD_WORDS[field] ?? field} is ${value === undefined ? 'missing' : describe(value)} (${issueText(issue)})` };
 }
 
 function stripUnknown(entry: z.infer<typeof entrySchema>): SceneEntry {

@@ -1,6 +1,7 @@
 // Switching the Action node of a track's cluster (paper §5.2 anticipation, Figure 8d: Bend,
 // Scale or Rotate). The clips keep their timing; their parameters become the new Action's,
 // keeping any value that still fits and taking the defaults for the rest.
+import type { ZodMiniType } from 'zod/mini';
 import { effectNodeOf, inputNode, presetGraph, trackCluster } from '../engine/cluster';
 import { DEFAULT_CURVE } from '../engine/curve';
 import { clipParamsSchema, defaultClipParams, effectModule, type ActionType } from '../engine/registry';
@@ -21,7 +22,7 @@ function isPresetGraph(graph: NodeGraph, track: Track): boolean {
 /** A clip's parameters for a cluster of `stylization` running `action`: what still fits is kept, the rest are defaults. */
 export function paramsFor(stylization: Stylization, action: ActionType, old: ClipParams): ClipParams {
   const schema = clipParamsSchema(stylization, action);
-  const kept = Object.fromEntries(Object.entries(old).filter(([key, value]) => (schema.shape as Record<string, { safeParse(v: unknown): { success: boolean } }>)[key]?.safeParse(value).success));
+  const kept = Object.fromEntries(Object.entries(old).filter(([key, value]) => (schema.shape as Record<string, ZodMiniType | undefined>)[key]?.safeParse(value).success));
   const result = schema.safeParse({ ...defaultClipParams(stylization, action), ...kept });
   return result.success ? (result.data as ClipParams) : defaultClipParams(stylization, action);
 }

@@ -68,7 +68,7 @@ describe('a damaged list', () => {
     await putRaw(idb.SCENE_LIST, { id: 's-1', name: { $$typeof: 'react.element' }, savedAt: 1 });
     const { entries, problems } = await storage.listScenes();
     expect(entries).toEqual([expect.objectContaining({ id: 's-1', name: 'Keep A' })]);
-    expect(problems).toEqual(['The Recent-scenes entry of “Keep A” was damaged (its name is an object (Invalid input: expected string, received object)); it was rebuilt from the scene itself.']);
+    expect(problems).toEqual(['The Recent-scenes entry of “Keep A” was damaged (its name is an object (expected text, got an object)); it was rebuilt from the scene itself.']);
     // Repaired in storage: a second read finds nothing wrong.
     expect((await storage.listScenes()).problems).toEqual([]);
   });

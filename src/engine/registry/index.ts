@@ -2,7 +2,7 @@
 // write its module (see docs/adding-a-stylization.md) and add one line to EFFECTS (and, for a new
 // Action node, one to ACTIONS). The document's enums, restore's validation, the library, the
 // inspector's fields and the evaluation phases are all read from here.
-import { z } from 'zod';
+import { z } from 'zod/mini';
 import { arcAction } from './actions/arc';
 import { bendAction } from './actions/bend';
 import { motionPathAction } from './actions/motion-path';
@@ -91,14 +91,14 @@ export function effectModule(type: Stylization): EffectModule {
   return EFFECTS[type] as unknown as EffectModule;
 }
 
-const paramSchemas = new Map<string, z.ZodObject>();
+const paramSchemas = new Map<string, z.ZodMiniObject>();
 
 /**
  * The schema a clip's parameters are validated against: the parameters of the Action its cluster
  * actually runs, and its Effect's own. Keyed by the Action, so a graph that swaps Bend for Rotate
  * keeps its clips, now with Rotate's parameters.
  */
-export function clipParamsSchema(effect: Stylization, action: ActionType): z.ZodObject {
+export function clipParamsSchema(effect: Stylization, action: ActionType): z.ZodMiniObject {
   const key = `${effect}/${action}`;
   let schema = paramSchemas.get(key);
   if (!schema) {
@@ -136,11 +136,11 @@ export function defaultClipParams(effect: Stylization, action: ActionType = effe
   const defaults: Record<string, unknown> = {};
   const schema = clipParamsSchema(effect, action);
   for (const [key, field] of Object.entries(schema.shape)) {
-    if (field instanceof z.ZodDefault) defaults[key] = field.parse(undefined);
+    if (field instanceof z.ZodMiniDefault) defaults[key] = field.parse(undefined);
   }
   // The Effect's own defaults, where they fit the schema (they are written for its preset Action).
   for (const [key, value] of Object.entries(effectModule(effect).defaults ?? {})) {
-    const field = schema.shape[key] as z.ZodType | undefined;
+    const field = schema.shape[key] as z.ZodMiniType | undefined;
     if (field?.safeParse(value).success) defaults[key] = value;
   }
   return defaults;

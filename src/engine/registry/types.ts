@@ -2,7 +2,7 @@
 // Effect module per preset. Everything else — the document's enums, restore's validation, the
 // library and the inspector's fields — is derived from the modules registered in index.ts.
 import type { Quaternion, Vector3 } from 'three';
-import type { z } from 'zod';
+import type { z } from 'zod/mini';
 import type { PackedCurve } from '../curve';
 import type { LatticeBox } from '../ffd';
 import type { LatticeAccumulator } from '../lattice-accumulator';
@@ -118,7 +118,7 @@ export type FieldSpec = {
 );
 
 /** paper §5.1.3: an Action node. */
-export interface ActionModule<Schema extends z.ZodObject = z.ZodObject, Prepared = unknown> {
+export interface ActionModule<Schema extends z.ZodMiniObject = z.ZodMiniObject, Prepared = unknown> {
   readonly type: string;
   /** The node's name in the graph, e.g. "Bend Deformation". */
   readonly label: string;
@@ -159,7 +159,7 @@ export interface CurveSite {
 }
 
 /** paper §5.1.2: an Effect node, i.e. a preset stylization of the library. */
-export interface EffectModule<Schema extends z.ZodObject = z.ZodObject> {
+export interface EffectModule<Schema extends z.ZodMiniObject = z.ZodMiniObject> {
   readonly type: string;
   readonly label: string;
   /** One line for the library panel. */
@@ -209,7 +209,7 @@ export interface EffectModule<Schema extends z.ZodObject = z.ZodObject> {
  * Every Action module gets the same object shape (optional fields filled in, one key order), so
  * the frame loop's `track.action.apply` is a monomorphic load rather than a megamorphic one.
  */
-export function defineAction<Schema extends z.ZodObject, Prepared>(module: ActionModule<Schema, Prepared>): ActionModule<Schema, Prepared> {
+export function defineAction<Schema extends z.ZodMiniObject, Prepared>(module: ActionModule<Schema, Prepared>): ActionModule<Schema, Prepared> {
   return {
     type: module.type,
     label: module.label,
@@ -224,6 +224,6 @@ export function defineAction<Schema extends z.ZodObject, Prepared>(module: Actio
   };
 }
 
-export function defineEffect<Schema extends z.ZodObject>(module: EffectModule<Schema>): EffectModule<Schema> {
+export function defineEffect<Schema extends z.ZodMiniObject>(module: EffectModule<Schema>): EffectModule<Schema> {
   return module;
 }

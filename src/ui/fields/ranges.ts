@@ -1,6 +1,6 @@
 // Numeric ranges of the inspector's fields, read from the zod schemas that validate documents so
 // the two never disagree. Timing ranges come from the clip schema (a clip lasts at least a frame).
-import { z } from 'zod';
+import { z } from 'zod/mini';
 import { clipSchema, easingSchema } from '../../engine/schema';
 
 export interface Range {
@@ -10,18 +10,28 @@ export interface Range {
 
 const UNBOUNDED: Range = { min: -Infinity, max: Infinity };
 
+/** The number schema inside defaults and optionals (a tuple's first item, for a vector), or null. */
+export function numberSchemaOf(schema: z.ZodMiniType): z.ZodMiniNumber | null {
+  let inner: z.ZodMiniType = schema;
+  while (inner instanceof z.ZodMiniDefault || inner instanceof z.ZodMiniOptional) inner = inner.def.innerType as z.ZodMiniType;
+  if (inner instanceof z.ZodMiniTuple) inner = inner.def.items[0] as z.ZodMiniType;
+  return inner instanceof z.ZodMiniNumber ? inner : null;
+}
+
 /** The range of a number schema, or of a tuple's first item, looking through defaults. */
-export function rangeOf(schema: z.ZodType): Range {
-  let inner: z.ZodType = schema;
-  while (inner instanceof z.ZodDefault || inner instanceof z.ZodOptional) inner = inner.unwrap() as z.ZodType;
-  if (inner instanceof z.ZodTuple) inner = inner.def.items[0] as z.ZodType;
-  if (!(inner instanceof z.ZodNumber)) return UNBOUNDED;
-  return { min: inner.minValue ?? -Infinity, max: inner.maxValue ?? Infinity };
+export function rangeOf(schema: z.ZodMiniType): Range {
+  const number = numberSchemaOf(schema);
+  if (!number) return UNBOUNDED;
+  const { minimum, exclusiveMinimum, maximum, exclusiveMaximum } = number._zod.bag;
+  return {
+    min: Math.max(minimum ?? -Infinity, exclusiveMinimum ?? -Infinity),
+    max: Math.min(maximum ?? Infinity, exclusiveMaximum ?? Infinity),
+  };
 }
 
 /** The range of a clip parameter in its cluster's schema (each component, for a vector). */
-export function paramRange(schema: z.ZodObject, key: string): Range {
-  const field = (schema.shape as Record<string, z.ZodType>)[key];
+export function paramRange(schema: z.ZodMiniObject, key: string): Range {
+  const field = (schema.shape as Record<string, z.ZodMiniType>)[key];
   return field ? rangeOf(field) : UNBOUNDED;
 }
 

@@ -2,7 +2,7 @@
 // of the 8 parametric shapes), its shape's parameters, position and orientation (reshaping live),
 // Smoothness and Closed, moving the whole path, and the vertex selected in the viewport.
 import { useState } from 'react';
-import type { z } from 'zod';
+import type { z } from 'zod/mini';
 import { SHAPE_KINDS, SHAPES, shapeSchema, type PathShape } from '../../engine/path-shapes';
 import type { Clip, MotionPath, SceneDoc, Vec3 } from '../../engine/schema';
 import {
@@ -23,12 +23,12 @@ const PLANE_OPTIONS: { value: WorkingPlane; label: string }[] = [
   { value: 'yz', label: 'Side (YZ)' },
 ];
 const SMOOTHNESS: Range = { min: 0, max: 1 };
-const COORDINATES: Range = rangeOf(shapeSchema.options[0].shape.position);
-const ANGLES: Range = rangeOf(shapeSchema.options[0].shape.rotation);
+const COORDINATES: Range = rangeOf(shapeSchema.def.options[0].shape.position);
+const ANGLES: Range = rangeOf(shapeSchema.def.options[0].shape.rotation);
 
 function shapeFieldRange(shape: PathShape, key: string, max?: number): Range {
-  const option = shapeSchema.options.find((o) => o.shape.kind.value === shape.kind)!;
-  const range = rangeOf((option.shape as Record<string, z.ZodType>)[key]!);
+  const option = shapeSchema.def.options.find((o) => o.shape.kind.def.values[0] === shape.kind)!;
+  const range = rangeOf((option.shape as Record<string, z.ZodMiniType>)[key]!);
   return { min: range.min, max: Math.min(range.max, max ?? Infinity) };
 }
 

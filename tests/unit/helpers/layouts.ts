@@ -3,7 +3,8 @@
 // from the registry's zod schemas (their ranges are the inspector's), and clip layouts of the
 // lattice presets on one object.
 import fc from 'fast-check';
-import { z } from 'zod';
+import { z } from 'zod/mini';
+import { rangeOf } from '../../../src/ui/fields/ranges';
 import { clipParamsSchema, type ActionType, type Stylization } from '../../../src/engine/registry';
 import { SHAPE_KINDS, shapeSchema, type ShapeKind } from '../../../src/engine/path-shapes';
 import { EASINGS } from '../../../src/engine/schema';
@@ -23,29 +24,30 @@ const logUniform = (lo: number, hi: number) => uniform(Math.log(lo), Math.log(hi
  * A number in the schema's range: log-uniform over a positive range of several decades, else
  * uniform; coordinates (±1e5) mostly near the object and, `far`, sometimes anywhere.
  */
-function numberIn(schema: z.ZodNumber, far: boolean, near = 3): fc.Arbitrary<number> {
-  const lo = Number.isFinite(schema.minValue) ? schema.minValue! : -near;
-  const hi = Number.isFinite(schema.maxValue) ? schema.maxValue! : near;
-  const integer = schema.format === 'safeint' || schema.isInt;
+function numberIn(schema: z.ZodMiniNumber, far: boolean, near = 3): fc.Arbitrary<number> {
+  const range = rangeOf(schema);
+  const lo = Number.isFinite(range.min) ? range.min : -near;
+  const hi = Number.isFinite(range.max) ? range.max : near;
+  const integer = schema._zod.bag.format === 'safeint';
   if (integer) return fc.integer({ min: Math.ceil(lo), max: Math.floor(hi) });
   if (lo > 0 && hi / lo > 100) return logUniform(lo, hi);
   if (hi - lo > 1000) return far ? fc.oneof({ weight: 4, arbitrary: uniform(-near, near) }, { weight: 1, arbitrary: uniform(lo, hi) }) : uniform(-near, near);
   return uniform(lo, hi);
 }
 
-function valueIn(schema: z.ZodType, far = true): fc.Arbitrary<unknown> | null {
-  let inner: z.ZodType = schema;
-  while (inner instanceof z.ZodDefault || inner instanceof z.ZodOptional) inner = inner.unwrap() as z.ZodType;
-  if (inner instanceof z.ZodNumber) return numberIn(inner, far);
-  if (inner instanceof z.ZodBoolean) return fc.boolean();
-  if (inner instanceof z.ZodEnum) return fc.constantFrom(...(inner.options as unknown[]));
-  if (inner instanceof z.ZodTuple) return fc.tuple(...(inner.def.items as z.ZodType[]).map((item) => valueIn(item, far)!));
+function valueIn(schema: z.ZodMiniType, far = true): fc.Arbitrary<unknown> | null {
+  let inner: z.ZodMiniType = schema;
+  while (inner instanceof z.ZodMiniDefault || inner instanceof z.ZodMiniOptional) inner = inner.def.innerType as z.ZodMiniType;
+  if (inner instanceof z.ZodMiniNumber) return numberIn(inner, far);
+  if (inner instanceof z.ZodMiniBoolean) return fc.boolean();
+  if (inner instanceof z.ZodMiniEnum) return fc.constantFrom(...(inner.options as unknown[]));
+  if (inner instanceof z.ZodMiniTuple) return fc.tuple(...(inner.def.items as z.ZodMiniType[]).map((item) => valueIn(item, far)!));
   return null; // ids and the like are the layout's to give
 }
 
 /** Parameters of a clip of `effect` running `action`, each within its schema's range (points near the object unless `far`). */
 export function paramsOf(effect: Stylization, action: ActionType, fixed: Raw = {}, far = true): fc.Arbitrary<Raw> {
-  const shape = clipParamsSchema(effect, action).shape as Record<string, z.ZodType>;
+  const shape = clipParamsSchema(effect, action).shape as Record<string, z.ZodMiniType>;
   const fields: Record<string, fc.Arbitrary<unknown>> = {};
   for (const [key, field] of Object.entries(shape)) {
     const value = key in fixed ? fc.constant(fixed[key]) : valueIn(field, far);
@@ -62,9 +64,9 @@ const point = fc.tuple(uniform(-3, 3), uniform(-3, 3), uniform(-3, 3));
 export const pathArbitrary: fc.Arbitrary<Raw> = fc.oneof(
   fc.record({ points: fc.array(point, { minLength: 2, maxLength: 8 }), smoothness, closed: fc.boolean() }).map((p) => ({ id: 'p', name: 'p', ...p })),
   fc.constantFrom(...SHAPE_KINDS).chain((kind: ShapeKind) => {
-    const option = shapeSchema.options.find((o) => o.shape.kind.value === kind)!;
+    const option = shapeSchema.def.options.find((o) => o.shape.kind.def.values[0] === kind)!;
     const fields: Record<string, fc.Arbitrary<unknown>> = { kind: fc.constant(kind) };
-    for (const [key, field] of Object.entries(option.shape as Record<string, z.ZodType>)) {
+    for (const [key, field] of Object.entries(option.shape as Record<string, z.ZodMiniType>)) {
       if (key === 'kind') continue;
       fields[key] = key === 'position' ? point : valueIn(field)!;
     }

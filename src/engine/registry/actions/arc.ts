@@ -25,7 +25,7 @@
 // points: laid out once per frame, at this frame's fraction, and again only at another (the
 // composition guard's turn back).
 import { Quaternion, Vector3 } from 'three';
-import { z } from 'zod';
+import { z } from 'zod/mini';
 import { boxSize, restCoordinate, type LatticeBox } from '../../ffd';
 import type { LatticeWriter } from '../../lattice-accumulator';
 import { LAYER_MAPS, writeLayerMaps } from '../../lattice-guard';
@@ -37,7 +37,7 @@ import { AXIS_OPTIONS } from '../options';
 import { defineAction, type ObjectFrame } from '../types';
 import { FOLD_MARGIN, MAX_LAYER_TURN } from './bend-limit';
 
-const params = z.object({ alignAxis: z.enum(AXES).default('+X') });
+const params = z.object({ alignAxis: z._default(z.enum(AXES), '+X') });
 
 /**
  * The path points arc samples about the object, in slice spacings from its centre along the path:

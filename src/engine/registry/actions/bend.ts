@@ -15,7 +15,7 @@
 // reproduces exactly) so the Bend Center stays pinned. Past what the object's thickness allows
 // (bend-limit.ts) the bend bends no further.
 import { Quaternion, Vector3 } from 'three';
-import { z } from 'zod';
+import { z } from 'zod/mini';
 import { boxSize as boxSizeOf, LATTICE_POINTS, restCoordinate, type LatticeBox } from '../../ffd';
 import { AxisBendWriter } from './axis-bend';
 import { latticeWeights, longestAxisFrom, MotionBendWriter } from './motion-bend';
@@ -27,15 +27,15 @@ import { AXIS_OPTIONS, CENTER_OPTIONS, isFreeform } from '../options';
 import { defineAction, HOLD_END } from '../types';
 
 export const bendParams = z.object({
-  bendCenter: z.enum(CENTERS).default('bottomCenter'),
-  bendCenterPoint: vec3.default([0, 0, 0]),
-  bendDirection: z.enum([...AXES, 'freeform']).default('+X'),
-  bendDirectionVector: vec3.default([1, 0, 0]),
-  bendFactor: z.number().min(-10).max(10).default(0.5),
+  bendCenter: z._default(z.enum(CENTERS), 'bottomCenter'),
+  bendCenterPoint: z._default(vec3, [0, 0, 0]),
+  bendDirection: z._default(z.enum([...AXES, 'freeform']), '+X'),
+  bendDirectionVector: z._default(vec3, [1, 0, 0]),
+  bendFactor: z._default(z.number().check(z.minimum(-10), z.maximum(10)), 0.5),
   /** paper §5.2 follow through: the amount also grows with the object's speed (0 at rest). */
-  bySpeed: z.boolean().default(false),
+  bySpeed: z._default(z.boolean(), false),
   /** Bend away from the motion (against the velocity) instead of along Bend Direction. */
-  againstMotion: z.boolean().default(false),
+  againstMotion: z._default(z.boolean(), false),
 });
 
 /**

@@ -5,7 +5,7 @@
 // The object's own Align Axis (after its base rotation) follows the path's rotation-minimising
 // frame, keeping the roll the object had at rest. It also records the motion context (position, velocity, tangent, progress) for later phases.
 import { Matrix4, Quaternion, Vector3 } from 'three';
-import { z } from 'zod';
+import { z } from 'zod/mini';
 import { referenceNormal, samplePathAndFrameAt, samplePathAt, type BakedPath } from '../../path';
 import { AXES, id, vec3 } from '../../schema-parts';
 import { axisVector } from '../geometry';
@@ -14,9 +14,9 @@ import { defineAction, HOLD_END } from '../types';
 
 const params = z.object({
   pathId: id,
-  pathOffset: vec3.default([0, 0, 0]),
-  rotateToPath: z.boolean().default(false),
-  alignAxis: z.enum(AXES).default('+X'),
+  pathOffset: z._default(vec3, [0, 0, 0]),
+  rotateToPath: z._default(z.boolean(), false),
+  alignAxis: z._default(z.enum(AXES), '+X'),
 });
 
 interface PreparedMotionPath {

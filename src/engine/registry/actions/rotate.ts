@@ -1,7 +1,7 @@
 // paper §5.1.3 Rotate: linear interpolation from Start Rotation to End Rotation by progress,
 // applied in the object's own frame on top of its base rotation (and any path alignment).
 import { Euler, Quaternion } from 'three';
-import { z } from 'zod';
+import { z } from 'zod/mini';
 import { rangedVec3, type Vec3 } from '../../schema-parts';
 import { defineAction, HOLD_END } from '../types';
 
@@ -10,8 +10,8 @@ const euler = new Euler();
 const turn = new Quaternion();
 
 const params = z.object({
-  startRotation: rangedVec3(-3600, 3600).default([0, 0, 0]),
-  endRotation: rangedVec3(-3600, 3600).default([0, 360, 0]),
+  startRotation: z._default(rangedVec3(-3600, 3600), [0, 0, 0]),
+  endRotation: z._default(rangedVec3(-3600, 3600), [0, 360, 0]),
 });
 
 interface PreparedRotate {

@@ -5,19 +5,19 @@
 // paper §5.2: with Preserve Volume along an axis (what squash and stretch triggers), that axis
 // scales by s (interpolated from its Start to End Scale) and the other two by 1/√s.
 import { Vector3 } from 'three';
-import { z } from 'zod';
+import { z } from 'zod/mini';
 import { CENTERS, rangedVec3, vec3 } from '../../schema-parts';
 import { centerPoint } from '../geometry';
 import { CENTER_OPTIONS, isFreeform } from '../options';
 import { defineAction, HOLD_END } from '../types';
 
 const params = z.object({
-  startScale: rangedVec3(0.01, 100).default([1, 1, 1]),
-  endScale: rangedVec3(0.01, 100).default([1.5, 1.5, 1.5]),
-  scaleCenter: z.enum(CENTERS).default('center'),
+  startScale: z._default(rangedVec3(0.01, 100), [1, 1, 1]),
+  endScale: z._default(rangedVec3(0.01, 100), [1.5, 1.5, 1.5]),
+  scaleCenter: z._default(z.enum(CENTERS), 'center'),
   /** Object-space point used when scaleCenter is freeform. */
-  scaleCenterPoint: vec3.default([0, 0, 0]),
-  preserveVolume: z.enum(['off', 'X', 'Y', 'Z']).default('off'),
+  scaleCenterPoint: z._default(vec3, [0, 0, 0]),
+  preserveVolume: z._default(z.enum(['off', 'X', 'Y', 'Z']), 'off'),
 });
 
 /** The smallest factor a volume-preserving scale reaches: below it the mesh would invert. */

@@ -9,7 +9,7 @@
 // progress / d local time, so it is 1 on average over a clip whatever the clip's length; we
 // measure the trail in object lengths (the largest side of the object's box, in the world), so a
 // factor means the same on a small and a large object. The clip's own curve fades it in and out.
-import { z } from 'zod';
+import { z } from 'zod/mini';
 import { boxSize } from '../../ffd';
 import { sampleSmoothedCurve, type CurveSample } from '../../curve';
 import { TRAIL_TEXTURES, type TrailAppearance } from '../../pose';
@@ -17,10 +17,10 @@ import { hexColor } from '../../schema-parts';
 import { defineAction } from '../types';
 
 export const trailParams = z.object({
-  stagingFactor: z.number().min(0).max(10).default(1),
-  trailColor: hexColor.default('#ff6a3d'),
-  trailTransparency: z.number().min(0).max(1).default(0.45),
-  trailTexture: z.enum(TRAIL_TEXTURES).default('none'),
+  stagingFactor: z._default(z.number().check(z.minimum(0), z.maximum(10)), 1),
+  trailColor: z._default(hexColor, '#ff6a3d'),
+  trailTransparency: z._default(z.number().check(z.minimum(0), z.maximum(1)), 0.45),
+  trailTexture: z._default(z.enum(TRAIL_TEXTURES), 'none'),
 });
 
 const TEXTURE_LABELS: Record<(typeof TRAIL_TEXTURES)[number], string> = { none: 'None', streaks: 'Streaks', dots: 'Dots', smoke: 'Smoke' };

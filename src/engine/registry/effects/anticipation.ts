@@ -5,7 +5,7 @@
 // wind-up before a turn). Whatever the Action, the curve pulls back
 // over the first three quarters of the clip (eased by the clip's Easing), holds, and releases at
 // the end, so the motion that follows starts from rest.
-import { z } from 'zod';
+import { z } from 'zod/mini';
 import { easingTangents } from '../../curve';
 import { defineEffect, type CurveInput } from '../types';
 

@@ -1,7 +1,7 @@
 // paper §4.2.3 Arc ("deforming the object along its motion path") and §5.2: the Arc Deformation
 // node, its time taken from the motion path's Animation node (Figure 6). The clip's own curve is
 // an envelope that fades the deformation in and out.
-import { z } from 'zod';
+import { z } from 'zod/mini';
 import { defineEffect } from '../types';
 import { envelopeCurve } from './follow-through';
 

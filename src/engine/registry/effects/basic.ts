@@ -1,6 +1,6 @@
 // paper §4.2.2 and §5.2: the basic manipulations (Motion path, Scale, Rotate, Bend) "use their
 // corresponding Action nodes" as they are, with the Animation curve eased by the clip's Easing.
-import { z } from 'zod';
+import { z } from 'zod/mini';
 import { easedCurvePoints } from '../../curve';
 import { defineEffect, type CurveInput } from '../types';
 

@@ -2,7 +2,7 @@
 // clips run the Animation curve as drawn in the node graph (Easing does not change it) through
 // whatever Action node the graph connects, with that Action's parameters. A custom track always
 // runs its own node graph, which names it ("Wing flap") in the library and on the timeline.
-import { z } from 'zod';
+import { z } from 'zod/mini';
 import { defineEffect, type CurveInput } from '../types';
 
 export const customEffect = defineEffect({

@@ -5,17 +5,17 @@
 // speedAmount), so a Bend Factor means the same on a small and a large object. The clip's curve
 // is an envelope: it fades the effect in over its first tenth and out over its last (the ends
 // eased by Easing), so the object is at rest after the clip.
-import { z } from 'zod';
+import { z } from 'zod/mini';
 import { easingTangents } from '../../curve';
 import { BEND_FIELDS, bendParams } from '../actions/bend';
 import { defineEffect, type CurveInput } from '../types';
 
 const FADE = 0.1;
 
-const params = bendParams.omit({ bySpeed: true, againstMotion: true }).extend({
-  bendCenter: bendParams.shape.bendCenter.default('bottomCenter'),
-  bendFactor: bendParams.shape.bendFactor.default(0.8),
-  againstMotion: z.boolean().default(true),
+const params = z.extend(z.omit(bendParams, { bySpeed: true, againstMotion: true }), {
+  bendCenter: z._default(bendParams.shape.bendCenter, 'bottomCenter'),
+  bendFactor: z._default(bendParams.shape.bendFactor, 0.8),
+  againstMotion: z._default(z.boolean(), true),
 });
 
 export function envelopeCurve({ clip }: CurveInput) {

@@ -1,7 +1,7 @@
 import { easedCurve } from './basic';
 import { defineEffect, type CurveInput } from '../types';
 import { physicalCurve } from '../../physical-timing';
-import { z } from 'zod';
+import { z } from 'zod/mini';
 
 /** Easing as for any clip, or Physical: the path's hops timed by gravity (physical-timing.ts). */
 function motionPathCurve(input: CurveInput) {

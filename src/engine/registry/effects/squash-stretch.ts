@@ -8,7 +8,7 @@
 // motion path's curve gets a flat segment over the overlap (adjacent squash clips make one
 // pause), and Bounce Off Speed sets the inTangent at the pause's start and the outTangent at its
 // end (the blue handles of Figure 5c).
-import { z } from 'zod';
+import { z } from 'zod/mini';
 import { easingTangents, packCurve, evaluateCurve } from '../../curve';
 import type { Clip, CurvePoint, Track } from '../../schema';
 import { CENTERS, vec3 } from '../../schema-parts';
@@ -16,13 +16,13 @@ import { CENTER_OPTIONS, isFreeform } from '../options';
 import { defineEffect, type CurveInput, type CurveSite } from '../types';
 
 const params = z.object({
-  squashOrStretch: z.enum(['squash', 'stretch']).default('squash'),
-  scaleAxis: z.enum(['X', 'Y', 'Z']).default('Y'),
-  scaleCenter: z.enum(CENTERS).default('bottomCenter'),
-  scaleCenterPoint: vec3.default([0, 0, 0]),
-  stretchFactor: z.number().min(0.1).max(5).default(1.3),
-  squashFactor: z.number().min(0.1).max(5).default(0.6),
-  bounceOffSpeed: z.number().min(0).max(10).default(1.5),
+  squashOrStretch: z._default(z.enum(['squash', 'stretch']), 'squash'),
+  scaleAxis: z._default(z.enum(['X', 'Y', 'Z']), 'Y'),
+  scaleCenter: z._default(z.enum(CENTERS), 'bottomCenter'),
+  scaleCenterPoint: z._default(vec3, [0, 0, 0]),
+  stretchFactor: z._default(z.number().check(z.minimum(0.1), z.maximum(5)), 1.3),
+  squashFactor: z._default(z.number().check(z.minimum(0.1), z.maximum(5)), 0.6),
+  bounceOffSpeed: z._default(z.number().check(z.minimum(0), z.maximum(10)), 1.5),
 });
 type SquashParams = z.infer<typeof params>;
 

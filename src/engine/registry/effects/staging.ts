@@ -2,7 +2,7 @@
 // 3d) and §5.2: the Motion Trail node, its length from the smoothed copy of the motion path's
 // Animation curve at the motion path's time (Figure 6; see actions/trail.ts). The clip's own
 // curve is an envelope that fades the trail in and out at the clip's ends.
-import { z } from 'zod';
+import { z } from 'zod/mini';
 import { defineEffect } from '../types';
 import { envelopeCurve } from './follow-through';
 
