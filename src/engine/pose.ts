@@ -1,6 +1,6 @@
 import type { Quaternion, Vector3 } from 'three';
 
-/** paper §4.2.3 Trail Texture: the bundled textures a motion trail can carry (files in public/textures/). */
+/** paper §4.2.3 Trail Texture: the bundled textures a motion trail can carry (render/trail-textures.ts). */
 export const TRAIL_TEXTURES = ['none', 'streaks', 'dots', 'smoke'] as const;
 export type TrailTexture = (typeof TRAIL_TEXTURES)[number];
 

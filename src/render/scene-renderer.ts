@@ -12,7 +12,7 @@ import { MeshRegistry } from './mesh-registry';
 import { placeholderGeometry } from './models';
 import { bundledLook, customLook, disposeLook, type ObjectLook } from './object-look';
 import { cameraFor, configureRenderer, frame, createStageLights, defaultCameraView, stageBackground, type CameraView } from './stage';
-import { createTrailMaterial, preloadTrailTextures } from './trail-material';
+import { createTrailMaterial } from './trail-material';
 
 /** What fills the picture behind the objects. */
 export type Background = { kind: 'stage' } | { kind: 'color'; color: string } | { kind: 'transparent' };
@@ -65,13 +65,11 @@ export class SceneRenderer {
     this.scene.add(createStageLights());
   }
 
-  /** Builds the scene's meshes (loading their models) and the trail textures, ready to draw any frame. */
+  /** Builds the scene's meshes (loading their models), ready to draw any frame. */
   static async create(doc: SceneDoc, options: SceneRendererOptions): Promise<SceneRenderer> {
     const renderer = new SceneRenderer(doc, options);
     try {
       await Promise.all(doc.objects.map((object) => renderer.addObject(object, options)));
-      // A trail's texture must be there before its first frame is drawn, or that frame differs.
-      await preloadTrailTextures();
     } catch (error) {
       renderer.dispose();
       throw error;

@@ -1,11 +1,11 @@
 // The staging trail's material (paper §5.1.3 Motion Trail): the trail shader over the object's own
 // geometry, sharing the object's lattice uniforms so the trail deforms with it. Transparent and
 // drawn after the opaque objects (three's transparent pass); it writes no depth.
-import { Color, FrontSide, NormalBlending, RepeatWrapping, ShaderMaterial, Texture, TextureLoader, Vector3 } from 'three';
-import { TRAIL_TEXTURES, type TrailTexture } from '../engine/pose';
+import { Color, FrontSide, NormalBlending, ShaderMaterial, Texture, Vector3 } from 'three';
+import type { TrailTexture } from '../engine/pose';
 import { TRAIL_FRAGMENT_GLSL, TRAIL_SHRINK, TRAIL_VERTEX_GLSL } from '../shaders/trail.glsl';
-import { assetUrl } from './assets';
 import type { FfdUniforms } from './ffd-material';
+import { createTrailTexture } from './trail-textures';
 
 export interface TrailUniforms {
   trailOffset: { value: Vector3 };
@@ -19,39 +19,13 @@ export interface TrailUniforms {
 
 const blank = new Texture();
 const textures = new Map<TrailTexture, Texture>();
-const loading = new Set<Promise<unknown>>();
-const listeners = new Set<() => void>();
 
-/** Calls `listener` whenever a trail texture arrives (the viewport renders on demand); returns the unsubscribe. */
-export function onTrailTextureLoad(listener: () => void): () => void {
-  listeners.add(listener);
-  return () => listeners.delete(listener);
-}
-
-/** Resolves once every trail texture asked for so far has arrived (or failed): an export waits for it. */
-export async function trailTexturesLoaded(): Promise<void> {
-  await Promise.all([...loading]);
-}
-
-/** Starts loading every bundled trail texture, so a staging clip's first frames already have theirs. */
-export function preloadTrailTextures(): Promise<void> {
-  for (const name of TRAIL_TEXTURES) trailTexture(name);
-  return trailTexturesLoaded();
-}
-
-/** A bundled Trail Texture (public/textures/trail-<name>.png), loaded once on first use. */
+/** A bundled Trail Texture (trail-textures.ts), built once on first use. */
 export function trailTexture(name: TrailTexture): Texture | null {
   if (name === 'none') return null;
   let texture = textures.get(name);
   if (!texture) {
-    let settle = () => {};
-    const load = new Promise<void>((resolve) => (settle = resolve)).then(() => {
-      loading.delete(load);
-      for (const listener of listeners) listener();
-    });
-    loading.add(load);
-    texture = new TextureLoader().load(assetUrl(`textures/trail-${name}.png`), settle, undefined, settle);
-    texture.wrapS = texture.wrapT = RepeatWrapping;
+    texture = createTrailTexture(name);
     textures.set(name, texture);
   }
   return texture;

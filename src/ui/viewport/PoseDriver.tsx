@@ -2,7 +2,7 @@
 // poses into the meshes. Renders on demand: playhead or document changes request a frame, and
 // playback requests the next one, so an idle scene costs nothing.
 import { useFrame, useThree } from '@react-three/fiber';
-import { useEffect, useRef } from 'react';
+import { useRef } from 'react';
 import { evaluate } from '../../engine/evaluate';
 import { advancePlayhead, usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
@@ -10,7 +10,6 @@ import { useStoreSubscription } from '../hooks/useStoreSubscription';
 import { recordFrameDrawn, recordFrameStart } from './frame-probe';
 import { liveContacts } from './live-contacts';
 import type { MeshRegistry } from '../../render/mesh-registry';
-import { onTrailTextureLoad, preloadTrailTextures } from '../../render/trail-material';
 
 const MAX_FRAME_STEP = 0.1;
 
@@ -19,9 +18,6 @@ export function PoseDriver({ registry }: { registry: MeshRegistry }) {
   const wasPlaying = useRef(false);
 
   useStoreSubscription(() => invalidate(), [usePlayback, useScene]);
-  useEffect(() => onTrailTextureLoad(() => invalidate()), [invalidate]);
-  // Loaded at once, not when a staging clip first needs one (its first frames would have no texture).
-  useEffect(() => void preloadTrailTextures(), []);
 
   useFrame((_, delta) => {
     recordFrameStart();
