@@ -3,12 +3,12 @@
 // their frame at t. Time is driven by requestAnimationFrame while playing and set exactly by seek;
 // contact events come from the same sweep as the timeline's markers. Nothing throws into the host
 // page: a failure becomes an `error` event with the editor's message.
-import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { contactMarkers, type ContactMarker } from '../engine/collision/sweep';
 import type { SceneDoc, Vec3 } from '../engine/schema';
 import { SceneRenderer, type Background } from '../render/scene-renderer';
 import { cameraViewOf } from '../render/stage';
 import { builtModel } from './built-models';
+import { VisitorOrbit } from './visitor-orbit';
 import { loadScene, type SceneSource } from './load-scene';
 
 export interface PlayerOptions {
@@ -71,7 +71,7 @@ class ScenePlayer extends EventTarget implements Player {
   private frame = 0;
   private last = 0;
   private disposed = false;
-  private controls: OrbitControls | null = null;
+  private controls: VisitorOrbit | null = null;
   private readonly abort = new AbortController();
 
   constructor(
@@ -217,12 +217,7 @@ class ScenePlayer extends EventTarget implements Player {
   }
 
   private orbit(renderer: SceneRenderer, doc: SceneDoc): void {
-    const controls = new OrbitControls(renderer.activeCamera, this.canvas);
-    controls.target.copy(cameraViewOf(doc.settings.camera).target);
-    controls.maxPolarAngle = Math.PI * 0.495;
-    controls.update();
-    controls.addEventListener('change', () => !this.playing && this.draw());
-    this.controls = controls;
+    this.controls = new VisitorOrbit(renderer.activeCamera, cameraViewOf(doc.settings.camera).target, this.canvas, () => !this.playing && this.draw());
   }
 
   private fail(errors: string[]): void {

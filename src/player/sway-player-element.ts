@@ -8,6 +8,7 @@ import type { Background } from '../render/scene-renderer';
 const STYLE = `
 :host { display: inline-block; position: relative; width: 300px; height: 150px; contain: content; }
 canvas { display: block; width: 100%; height: 100%; }
+canvas:focus-visible { outline: 2px solid #4d7cff; outline-offset: -2px; }
 .controls { position: absolute; left: 0; right: 0; bottom: 0; display: flex; gap: 8px; align-items: center; padding: 6px 8px; background: linear-gradient(transparent, rgba(0,0,0,0.45)); }
 button { font: 13px system-ui, sans-serif; border: 0; border-radius: 4px; padding: 3px 10px; background: rgba(255,255,255,0.92); color: #1c2230; cursor: pointer; }
 input[type=range] { flex: 1; }

@@ -220,3 +220,47 @@ test('the controls\' scrubber follows the time while the player plays', async ({
   const held = Number(await scrubber.inputValue());
   expect(Math.abs(held - (await player.evaluate((element: HTMLElement & { currentTime: number }) => element.currentTime)))).toBeLessThan(0.05);
 });
+
+test('camera="orbit": a visitor turns the view by dragging and with the arrow keys, and zooms with the wheel', async ({ page }) => {
+  pages['/ball.sway.json'] = JSON.stringify(demo);
+  const errors = await host(page, 'orbit', `${SCRIPT}<sway-player src="/ball.sway.json" time="0.77" camera="orbit" style="width:480px;height:270px"></sway-player>`);
+  const player = page.locator('sway-player');
+  await page.evaluate(() => customElements.whenDefined('sway-player'));
+  expect(await player.evaluate((element: HTMLElement & { ready: Promise<boolean> }) => element.ready)).toBe(true);
+  const canvas = player.getByLabel(/^Animated 3D scene: drag or use the arrow keys to turn it/);
+  const snapshot = () => canvas.evaluate((element: HTMLCanvasElement) => element.toDataURL());
+  const saved = await snapshot();
+
+  // The keyboard: Tab reaches the canvas; ← turns one way and → turns back to the same pixels.
+  await page.keyboard.press('Tab');
+  await expect(canvas).toBeFocused();
+  await page.keyboard.press('ArrowLeft');
+  expect(await differingShare(page, saved)).toBeGreaterThan(0.02);
+  await page.keyboard.press('ArrowRight');
+  expect(await differingShare(page, saved)).toBeLessThan(0.001);
+
+  // A drag across a third of its width turns the camera: another view of the same frame.
+  const box = (await canvas.boundingBox())!;
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2 + 160, box.y + box.height / 2, { steps: 8 });
+  await page.mouse.up();
+  expect(await differingShare(page, saved)).toBeGreaterThan(0.05);
+  const dragged = await snapshot();
+
+  // The wheel zooms out; the page does not scroll.
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.wheel(0, 400);
+  await expect.poll(() => differingShare(page, dragged)).toBeGreaterThan(0.02);
+  expect(await page.evaluate(() => window.scrollY)).toBe(0);
+  // Still the frame it was asked for: turning the camera does not move the time.
+  expect(await player.evaluate((element: HTMLElement & { currentTime: number }) => element.currentTime)).toBe(0.77);
+  expect(errors).toEqual([]);
+});
+
+test('the player file stays within its budget: 200 KB gzip, three inside', async () => {
+  const { readFileSync } = await import('node:fs');
+  const { gzipSync } = await import('node:zlib');
+  const script = readFileSync(join(DIST, 'player/sway-player.js'));
+  expect(gzipSync(script, { level: 9 }).length / 1024).toBeLessThanOrEqual(200);
+});
