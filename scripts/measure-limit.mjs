@@ -4,19 +4,43 @@
 // fresh page with the demo scene, a video export as a person makes it (Export ▾ → Video…, 720p,
 // the whole scene), timed from the click on Export to the download, per frame, in each format the
 // browser encodes. Last, the player (dist/player/sway-player.js, issue 23): from a <sway-player>
-// connected to its first frame drawn. `node scripts/measure-limit.mjs limit`, `… export` or
+// connected to its first frame drawn. And first, `initial JS`: the scripts the app's page loads
+// before it is ready (issue 25). `node scripts/measure-limit.mjs load`, `… limit`, `… export` or
 // `… player` (after `npm run build`) runs one part only.
 import { stat } from 'node:fs/promises';
 import { withBuiltApp } from './built-app.mjs';
 
 const only = process.argv[2];
-if (only !== undefined && !['limit', 'export', 'player'].includes(only)) throw new Error(`unknown part "${only}": limit, export or player`);
+if (only !== undefined && !['load', 'limit', 'export', 'player'].includes(only)) throw new Error(`unknown part "${only}": load, limit, export or player`);
 
 await withBuiltApp(4391, async (page, url) => {
+  if (only === undefined || only === 'load') await measureInitialScripts(page, url);
   if (only === undefined || only === 'limit') await measure(page);
   if (only === undefined || only === 'export') await measureVideoExport(page, url);
   if (only === undefined || only === 'player') await measurePlayer(page, url);
 });
+
+/**
+ * `initial JS`: every script a fresh load of the app fetches until its viewport has drawn and the
+ * page is idle, each gzipped at level 9 as a server would send it. What loads on first use (the
+ * node graph, the exports, model import) is not in it until a person asks for it.
+ */
+async function measureInitialScripts(page, url) {
+  const { gzipSync } = await import('node:zlib');
+  const fresh = await page.context().browser().newPage({ viewport: { width: 1280, height: 900 } });
+  const bodies = [];
+  fresh.on('response', (response) => {
+    if (response.request().resourceType() === 'script') bodies.push(response.body().then((body) => [new URL(response.url()).pathname, body]));
+  });
+  await fresh.goto(url);
+  await fresh.waitForFunction(() => document.querySelector('.viewport canvas') !== null);
+  await fresh.waitForLoadState('networkidle');
+  const scripts = await Promise.all(bodies);
+  const gzip = scripts.reduce((sum, [, body]) => sum + gzipSync(body, { level: 9 }).length, 0);
+  const raw = scripts.reduce((sum, [, body]) => sum + body.length, 0);
+  console.log(`initial JS: ${(gzip / 1024).toFixed(0)} KB gzip (${(raw / 1024).toFixed(0)} KB) in ${scripts.length} scripts (goal ≤ 400 KB gzip)`);
+  await fresh.close();
+}
 
 /**
  * `player first frame`: the demo in a <sway-player> from the built player script, timed from the
