@@ -18,16 +18,28 @@ export function numberSchemaOf(schema: z.ZodMiniType): z.ZodMiniNumber | null {
   return inner instanceof z.ZodMiniNumber ? inner : null;
 }
 
-/** The range of a number schema, or of a tuple's first item, looking through defaults. */
+/** The range of a number schema, or of a tuple's first item, looking through defaults: its checks folded. */
 export function rangeOf(schema: z.ZodMiniType): Range {
   const number = numberSchemaOf(schema);
   if (!number) return UNBOUNDED;
-  const { minimum, exclusiveMinimum, maximum, exclusiveMaximum } = number._zod.bag;
-  return {
-    min: Math.max(minimum ?? -Infinity, exclusiveMinimum ?? -Infinity),
-    max: Math.min(maximum ?? Infinity, exclusiveMaximum ?? Infinity),
-  };
+  let min = -Infinity;
+  let max = Infinity;
+  // A format (z.int()) is its own first check, as zod runs it.
+  const checks = number._zod.traits.has('$ZodCheck') ? [number, ...(number._zod.def.checks ?? [])] : (number._zod.def.checks ?? []);
+  for (const check of checks) {
+    const def = check._zod.def as { check: string; value?: unknown; format?: string };
+    if (def.check === 'greater_than' && typeof def.value === 'number') min = Math.max(min, def.value);
+    else if (def.check === 'less_than' && typeof def.value === 'number') max = Math.min(max, def.value);
+    else if (def.check === 'number_format' && def.format === 'safeint') {
+      min = Math.max(min, Number.MIN_SAFE_INTEGER);
+      max = Math.min(max, Number.MAX_SAFE_INTEGER);
+    }
+  }
+  return { min, max };
 }
+
+/** Whether a number schema takes whole numbers only (z.int()). */
+export const isWholeNumber = (schema: z.ZodMiniNumber) => (schema._zod.def as { format?: string }).format === 'safeint';
 
 /** The range of a clip parameter in its cluster's schema (each component, for a vector). */
 export function paramRange(schema: z.ZodMiniObject, key: string): Range {

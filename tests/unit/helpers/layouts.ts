@@ -4,7 +4,7 @@
 // lattice presets on one object.
 import fc from 'fast-check';
 import { z } from 'zod/mini';
-import { rangeOf } from '../../../src/ui/fields/ranges';
+import { isWholeNumber, rangeOf } from '../../../src/ui/fields/ranges';
 import { clipParamsSchema, type ActionType, type Stylization } from '../../../src/engine/registry';
 import { SHAPE_KINDS, shapeSchema, type ShapeKind } from '../../../src/engine/path-shapes';
 import { EASINGS } from '../../../src/engine/schema';
@@ -28,7 +28,7 @@ function numberIn(schema: z.ZodMiniNumber, far: boolean, near = 3): fc.Arbitrary
   const range = rangeOf(schema);
   const lo = Number.isFinite(range.min) ? range.min : -near;
   const hi = Number.isFinite(range.max) ? range.max : near;
-  const integer = schema._zod.bag.format === 'safeint';
+  const integer = isWholeNumber(schema);
   if (integer) return fc.integer({ min: Math.ceil(lo), max: Math.floor(hi) });
   if (lo > 0 && hi / lo > 100) return logUniform(lo, hi);
   if (hi - lo > 1000) return far ? fc.oneof({ weight: 4, arbitrary: uniform(-near, near) }, { weight: 1, arbitrary: uniform(lo, hi) }) : uniform(-near, near);
