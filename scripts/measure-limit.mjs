@@ -128,6 +128,22 @@ async function measure(page) {
   await page.getByRole('button', { name: 'Redo' }).click();
   await sceneName('At the limit');
   await report('redo it', started, await now());
+
+  // Autosave after an edit (issue 25: at most 16 ms on the main thread): a clip moved a frame with
+  // the keyboard, then the write autosave makes of it: the page's part, from its User Timing measure
+  // (the text from cached pieces, handed to the storage worker).
+  const autosaves = () => page.evaluate(() => performance.getEntriesByName('sway autosave').map((entry) => entry.duration));
+  await page.waitForTimeout(1500); // the open's own write has landed
+  const costs = [];
+  for (let edit = 0; edit < 5; edit++) {
+    const before = (await autosaves()).length;
+    await page.locator('[data-clip-id]').nth(edit * 2).click();
+    await page.keyboard.press('ArrowRight');
+    await page.waitForFunction((count) => performance.getEntriesByName('sway autosave').length > count, before, { timeout: 30_000, polling: 50 });
+    costs.push((await autosaves()).at(-1));
+  }
+  costs.sort((a, b) => a - b);
+  console.log(`autosave after a clip move: ${costs[2].toFixed(1)} ms median on the main thread (${costs[0].toFixed(1)}–${costs[4].toFixed(1)}, 5 edits; goal ≤ 16 ms)`);
 }
 
 /** Export ▾ → Video… of the demo scene at 720p, the whole scene (4 s at 30 fps: 120 frames), per format. */

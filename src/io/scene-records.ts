@@ -101,11 +101,6 @@ export function repairEntry(rawEntry: unknown, rawRecord: unknown, id: string): 
 }
 
 /** The entry of a document saved now. */
-export function entryOf(id: string, doc: SceneDoc, revision: number, seq: number, now: number): SceneEntry {
-  const clips = doc.tracks.reduce((n, track) => n + track.clips.length, 0);
-  return { id, name: doc.name, savedAt: now, revision, seq, objects: doc.objects.length, clips };
-}
-
 export type WriteDecision = { write: true; revision: number } | { write: false; why: 'newer' | 'damaged'; storedRevision?: number };
 
 /**

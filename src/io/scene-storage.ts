@@ -2,32 +2,25 @@
 // scene-records.ts: a write checks the stored revision in the same transaction that writes, a
 // record that cannot be read is moved aside (never overwritten), and nothing is pruned.
 import type { SceneDoc } from '../engine/schema';
-import { idbGet, idbGetAll, inTransaction, META, SCENE_LIST, SCENES, SET_ASIDE } from './idb';
-import { checkEntry, checkRecord, decideWrite, entryOf, recentOrder, repairEntry, type SceneEntry, type StoredScene } from './scene-records';
+import { idbGet, idbGetAll, inTransaction, SCENE_LIST, SCENES, SET_ASIDE } from './idb';
+import { checkEntry, checkRecord, recentOrder, repairEntry, type SceneEntry, type StoredScene } from './scene-records';
+import type { SceneSummary, WriteOutcome } from './scene-write';
+import { writeSceneOffThread } from './write-off-thread';
 
-export type WriteOutcome = { ok: true; revision: number } | { ok: false; why: 'newer' | 'damaged' };
+export type { WriteOutcome } from './scene-write';
 
-/** Writes `doc` as record `id` if the stored revision is not newer than `baseRevision` (the one this tab read or wrote last). */
+/**
+ * Writes `doc` as record `id` if the stored revision is not newer than `baseRevision` (the one this
+ * tab read or wrote last). A worker puts the text together from the pieces it was sent and hands it
+ * to IndexedDB (storage.worker.ts; in place, with the whole text, where there are no workers).
+ */
 export function writeScene(id: string, doc: SceneDoc, baseRevision: number): Promise<WriteOutcome> {
-  const text = JSON.stringify(doc);
-  return inTransaction<WriteOutcome>([SCENES, SCENE_LIST, META], (transaction, settle) => {
-    const scenes = transaction.objectStore(SCENES);
-    const stored = scenes.get(id);
-    stored.onsuccess = () => {
-      const decision = decideWrite(stored.result, baseRevision);
-      if (!decision.write) return settle({ ok: false, why: decision.why });
-      const meta = transaction.objectStore(META);
-      const lastSeq = meta.get('seq');
-      lastSeq.onsuccess = () => {
-        const seq = (Number.isSafeInteger(lastSeq.result) ? (lastSeq.result as number) : 0) + 1;
-        const entry = entryOf(id, doc, decision.revision, seq, Date.now());
-        meta.put(seq, 'seq');
-        scenes.put({ ...entry, text });
-        transaction.objectStore(SCENE_LIST).put(entry);
-        settle({ ok: true, revision: decision.revision });
-      };
-    };
-  });
+  const began = performance.now();
+  const summary: SceneSummary = { name: doc.name, objects: doc.objects.length, clips: doc.tracks.reduce((n, track) => n + track.clips.length, 0) };
+  const written = writeSceneOffThread(id, doc, summary, baseRevision);
+  // What the write costs the page, as User Timing (npm run bench:browser reads it).
+  performance.measure('sway autosave', { start: began, end: performance.now() });
+  return written;
 }
 
 export type ReadOutcome = { status: 'ok'; scene: StoredScene } | { status: 'missing' } | { status: 'damaged'; reason: string };

@@ -341,14 +341,20 @@ test('a database left by a newer Sway is left alone; work made here is kept besi
   expect(version).toBe(7);
 });
 
-test('storage that refuses to write is said once, with Save file, and the scene stays', async ({ page }) => {
-  await page.addInitScript(() => {
+test('storage that refuses to write is said once, with Save file, and the scene stays', async ({ page, context }) => {
+  // A full quota, wherever the scene is written: the page, and the storage worker that writes scenes.
+  const refuseWrites = `{
     const transaction = IDBDatabase.prototype.transaction;
-    IDBDatabase.prototype.transaction = function (this: IDBDatabase, stores: string | Iterable<string>, mode?: IDBTransactionMode, options?: IDBTransactionOptions) {
+    IDBDatabase.prototype.transaction = function (stores, mode, options) {
       const names = typeof stores === 'string' ? [stores] : [...stores];
       if (mode === 'readwrite' && names.includes('scenes') && names.includes('meta')) throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
       return transaction.call(this, stores, mode, options);
-    } as typeof IDBDatabase.prototype.transaction;
+    };
+  }`;
+  await page.addInitScript(refuseWrites);
+  await context.route(/storage\.worker-[\w-]+\.js$/, async (route) => {
+    const response = await route.fetch();
+    await route.fulfill({ response, body: `${refuseWrites}\n${await response.text()}` });
   });
   await openPlain(page);
   await rename(page, 'Not stored');
