@@ -19,6 +19,19 @@ const timerClock = {
   },
 };
 
+// react-three-fiber's Canvas extends its JSX catalogue with the whole `three` namespace, so no class
+// of three could be left out of the page's first load. In the build, fiber's `three` is a module of
+// the classes Sway uses (src/ui/viewport/three-for-fiber.ts); the dev server keeps the whole one.
+const fiberThree: Plugin = {
+  name: 'sway-fiber-three',
+  apply: 'build',
+  enforce: 'pre',
+  resolveId(source, importer) {
+    if (source === 'three' && importer?.includes('/node_modules/@react-three/fiber/')) return here('./src/ui/viewport/three-for-fiber.ts');
+    return null;
+  },
+};
+
 /**
  * The page's Content-Security-Policy: only its own scripts (no inline script, no eval); models,
  * textures and share-link data come as blob: and data: URLs. The build carries it as a <meta>; the
@@ -66,7 +79,7 @@ const contentSecurityPolicy: Plugin = {
 };
 
 export default defineConfig({
-  plugins: [react(), timerClock, contentSecurityPolicy],
+  plugins: [react(), timerClock, fiberThree, contentSecurityPolicy],
   optimizeDeps: { rolldownOptions: { plugins: [timerClock] } },
   base: './',
   build: {

@@ -38,6 +38,7 @@ async function measureInitialScripts(page, url) {
   const scripts = await Promise.all(bodies);
   const gzip = scripts.reduce((sum, [, body]) => sum + gzipSync(body, { level: 9 }).length, 0);
   const raw = scripts.reduce((sum, [, body]) => sum + body.length, 0);
+  if (process.env.SWAY_LIST_SCRIPTS) for (const [path, body] of scripts) console.log(`  ${path}: ${(gzipSync(body, { level: 9 }).length / 1024).toFixed(1)} KB gzip`);
   console.log(`initial JS: ${(gzip / 1024).toFixed(0)} KB gzip (${(raw / 1024).toFixed(0)} KB) in ${scripts.length} scripts (goal ≤ 400 KB gzip)`);
   await fresh.close();
 }
