@@ -21,8 +21,8 @@ await withBuiltApp(4391, async (page, url) => {
 });
 
 /**
- * `initial JS`: every script a fresh load of the app fetches until its viewport has drawn and the
- * page is idle, each gzipped at level 9 as a server would send it. What loads on first use (the
+ * `initial JS`: every script of its own a fresh load of the page fetches until its viewport has
+ * drawn and the network is idle (workers' scripts, parsed off the main thread, are not counted), each gzipped at level 9 as a server would send it. What loads on first use (the
  * node graph, the exports, model import) is not in it until a person asks for it.
  */
 async function measureInitialScripts(page, url) {
@@ -30,7 +30,8 @@ async function measureInitialScripts(page, url) {
   const fresh = await page.context().browser().newPage({ viewport: { width: 1280, height: 900 } });
   const bodies = [];
   fresh.on('response', (response) => {
-    if (response.request().resourceType() === 'script') bodies.push(response.body().then((body) => [new URL(response.url()).pathname, body]));
+    // The page's own scripts; a worker's (the collision sweep's) is parsed off the main thread.
+    if (response.request().resourceType() === 'script' && !/\.worker-[\w-]+\.js$/.test(response.url())) bodies.push(response.body().then((body) => [new URL(response.url()).pathname, body]));
   });
   await fresh.goto(url);
   await fresh.waitForFunction(() => document.querySelector('.viewport canvas') !== null);

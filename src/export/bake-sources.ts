@@ -1,8 +1,8 @@
-// The geometry of every object for the glTF bake, loaded as the viewport loads it: bundled models
-// from the app, brought ones from this browser's store (an object whose model is not here is skipped).
+// The geometry of every object for the glTF bake, as the viewport has it: bundled models built
+// from their recipes, brought ones from this browser's store (an object whose model is not here is skipped).
 import type { SceneDoc } from '../engine/schema';
 import { loadCustomModel } from '../render/custom-models';
-import { loadBundledGeometry } from '../render/fetched-models';
+import { bundledGeometry } from '../render/built-models';
 import type { BakeSource, GeometryOf } from './gltf-bake';
 
 export async function loadBakeSources(doc: SceneDoc): Promise<GeometryOf> {
@@ -13,7 +13,7 @@ export async function loadBakeSources(doc: SceneDoc): Promise<GeometryOf> {
         const model = await loadCustomModel(object.custom.hash).catch(() => undefined);
         sources.set(object.id, model ? { geometry: model.geometry, materials: model.materials } : null);
       } else {
-        sources.set(object.id, { geometry: await loadBundledGeometry(object.model) });
+        sources.set(object.id, { geometry: bundledGeometry(object.model) });
       }
     }),
   );

@@ -7,7 +7,7 @@ import { contactMarkers, type ContactMarker } from '../engine/collision/sweep';
 import type { SceneDoc, Vec3 } from '../engine/schema';
 import { SceneRenderer, type Background } from '../render/scene-renderer';
 import { cameraViewOf } from '../render/stage';
-import { builtModel } from './built-models';
+import { builtModel } from '../render/built-models';
 import { VisitorOrbit } from './visitor-orbit';
 import { loadScene, type SceneSource } from './load-scene';
 

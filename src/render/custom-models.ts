@@ -1,13 +1,14 @@
-// Parsed custom models by content hash, parsed once per tab however many objects use them.
+// Parsed custom models by content hash, parsed once per tab however many objects use them. The glTF
+// reader (io/model-import.ts, three's GLTFLoader) loads with the first model a scene has.
 import { getModel } from '../io/model-store';
-import { parseModel, type ImportedModel } from '../io/model-import';
+import type { ImportedModel } from '../io/model-import';
 
 const parsed = new Map<string, Promise<ImportedModel | undefined>>();
 
 export function loadCustomModel(hash: string): Promise<ImportedModel | undefined> {
   let entry = parsed.get(hash);
   if (!entry) {
-    entry = getModel(hash).then((stored) => (stored ? parseModel(stored.bytes, stored.file) : undefined));
+    entry = getModel(hash).then(async (stored) => (stored ? (await import('../io/model-import')).parseModel(stored.bytes, stored.file) : undefined));
     // A model that is missing now may be added later: do not remember its absence.
     entry.then((model) => model || parsed.delete(hash), () => parsed.delete(hash));
     parsed.set(hash, entry);

@@ -1,16 +1,9 @@
-// Where a bundled model's file is, and the grey box that stands in for a model this browser does
-// not have. (The editor fetches bundled models: fetched-models.ts; the player builds them: model-recipes.ts.)
+// The grey box that stands in for a model this browser does not have. (The bundled models are
+// built from their recipes: built-models.ts.)
 import { BoxGeometry, type BufferGeometry } from 'three';
-import modelCatalog from '../engine/model-catalog.json';
 import { boxSize, type LatticeBox } from '../engine/ffd';
-import { assetUrl } from './assets';
 
 export const PLACEHOLDER_COLOR = '#9ea3ab';
-
-export function modelUrl(model: string): string {
-  const file = (modelCatalog as Record<string, { file: string }>)[model]?.file ?? `models/${model}.glb`;
-  return assetUrl(file);
-}
 
 /** A box of the model's size, subdivided so the lattice bends it visibly. */
 export function placeholderGeometry(box: LatticeBox): BufferGeometry {

@@ -1,8 +1,7 @@
 // Add model: a .glb/.gltf from a file chooser or a drop becomes a scene object with its own
 // lattice. The file is checked (size, glTF, mesh limits) before anything changes; on any error
-// the scene stays and the load report says why.
+// the scene stays and the load report says why. The glTF reader loads with the first model added.
 import { addCustomObject } from '../../store/model-edits';
-import { customModelOf, MAX_MODEL_BYTES, parseModel } from '../../io/model-import';
 import { describeModelFailure } from '../../io/model-errors';
 import { putModel, sha256Hex } from '../../io/model-store';
 import { useScene } from '../../store/scene-store';
@@ -17,6 +16,7 @@ export async function addModelFile(file: File): Promise<boolean> {
     useScene.setState({ loadReport: { source: file.name, errors: [error], warnings: [] } });
     return false;
   };
+  const { customModelOf, MAX_MODEL_BYTES, parseModel } = await import('../../io/model-import');
   if (file.size > MAX_MODEL_BYTES) {
     return refuse(`(model): is ${(file.size / 1048576).toFixed(1)} MB, more than the ${MAX_MODEL_BYTES / 1048576} MB a model may be`);
   }

@@ -1,11 +1,9 @@
-import { useLoader, type ThreeEvent } from '@react-three/fiber';
+import type { ThreeEvent } from '@react-three/fiber';
 import { useEffect, useMemo } from 'react';
-import type { Mesh } from 'three';
-import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { modelBox } from '../../engine/compile';
 import type { SceneObject } from '../../engine/schema';
 import { useUi } from '../../store/ui-store';
-import { modelUrl } from '../../render/models';
+import { bundledGeometry } from '../../render/built-models';
 import { bundledLook, disposeLook } from '../../render/object-look';
 import { LatticeCage } from './LatticeCage';
 import { TrailMesh } from './TrailMesh';
@@ -21,8 +19,7 @@ interface Props {
 }
 
 export function ObjectMesh({ object, selected, registry }: Props) {
-  const gltf = useLoader(GLTFLoader, modelUrl(object.model));
-  const geometry = useMemo(() => (gltf.scene.getObjectByName(object.model) as Mesh).geometry, [gltf, object.model]);
+  const geometry = useMemo(() => bundledGeometry(object.model), [object.model]);
   const box = useMemo(() => modelBox(object.model), [object.model]);
   const look = useMemo(() => bundledLook(box, object.color), [box]); // eslint-disable-line react-hooks/exhaustive-deps
   const surface = look.surfaces[0]!;
