@@ -43,7 +43,8 @@ function elementJson(item: unknown, depth: number): string {
   if (!isPiece(item)) return JSON.stringify(item) ?? 'null';
   let text = pieces.get(item);
   if (text === undefined) {
-    text = objectJson(item, depth);
+    // Deepest cached pieces hold no cached lists: the native stringify writes them whole, and fast.
+    text = depth >= CACHED_DEPTH ? JSON.stringify(item) : objectJson(item, depth);
     pieces.set(item, text);
   }
   return text;
@@ -57,7 +58,8 @@ function elementJson(item: unknown, depth: number): string {
  */
 export interface ScenePatch {
   parts: (string | Int32Array)[];
-  define: [number, string][];
+  /** The new pieces: their ids, and their texts one after another in one string, each `lengths` long. */
+  define: { ids: Int32Array; lengths: Int32Array; text: string };
   reset: boolean;
   /** The whole text's length, for the receiver to check what it assembled. */
   length: number;
@@ -72,7 +74,9 @@ export interface HeldPieces {
 const runs = new WeakMap<readonly unknown[], { ids: Int32Array; length: number }>();
 
 export function scenePatch(doc: object, held: HeldPieces): ScenePatch {
-  const patch: ScenePatch = { parts: [], define: [], reset: false, length: 0 };
+  const patch: ScenePatch = { parts: [], define: { ids: new Int32Array(0), lengths: new Int32Array(0), text: '' }, reset: false, length: 0 };
+  const defineIds: number[] = [];
+  const defineTexts: string[] = [];
   let literal: string[] = [];
   let piecesInScene = 0;
   const text = (fragment: string) => {
@@ -96,7 +100,8 @@ export function scenePatch(doc: object, held: HeldPieces): ScenePatch {
     for (let i = 0; i < cached.ids.length; i++) {
       const id = cached.ids[i]!;
       if (held.ids.has(id)) continue;
-      patch.define.push([id, elementJson(list[i], CACHED_DEPTH)]);
+      defineIds.push(id);
+      defineTexts.push(elementJson(list[i], CACHED_DEPTH));
       held.ids.add(id);
     }
     if (literal.length > 0) patch.parts.push(literal.join(''));
@@ -132,6 +137,8 @@ export function scenePatch(doc: object, held: HeldPieces): ScenePatch {
   };
   object(doc, 0);
   if (literal.length > 0) patch.parts.push(literal.join(''));
+  // One string and two number lists cross to the worker as three copies, not one per piece.
+  patch.define = { ids: Int32Array.from(defineIds), lengths: Int32Array.from(defineTexts, (text) => text.length), text: defineTexts.join('') };
   // Pieces of documents long gone pile up in the receiver: start over when they outnumber the scene's.
   if (held.ids.size > 2 * piecesInScene + 1000) {
     held.ids.clear();
@@ -143,7 +150,8 @@ export function scenePatch(doc: object, held: HeldPieces): ScenePatch {
 /** The receiver's side: adds the patch's pieces to `table` and assembles the text (null if a piece is missing or the length is wrong). */
 export function applyScenePatch(patch: ScenePatch, table: Map<number, string>): string | null {
   if (patch.reset) table.clear();
-  for (const [id, pieceText] of patch.define) table.set(id, pieceText);
+  const { ids, lengths, text: defined } = patch.define;
+  for (let i = 0, at = 0; i < ids.length; at += lengths[i]!, i++) table.set(ids[i]!, defined.slice(at, at + lengths[i]!));
   const texts = new Array<string>(patch.parts.length);
   for (let i = 0; i < patch.parts.length; i++) {
     const part = patch.parts[i]!;

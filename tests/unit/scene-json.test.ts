@@ -54,7 +54,7 @@ describe('sceneJson', () => {
         expect(applyScenePatch(patch, table)).toBe(JSON.stringify(doc));
         expect(new Set(table.keys())).toEqual(held.ids);
         // One clip changed: its text is all the patch carries (an undo may bring back a few).
-        if (history.length > 2 && doc !== before && history.indexOf(doc) === history.length - 1) expect(patch.define.length).toBeLessThanOrEqual(1);
+        if (history.length > 2 && doc !== before && history.indexOf(doc) === history.length - 1) expect(patch.define.ids.length).toBeLessThanOrEqual(1);
       }
     }
   });
@@ -65,7 +65,7 @@ describe('sceneJson', () => {
     const table = new Map<number, string>();
     expect(applyScenePatch(scenePatch(doc, held), table)).toBe(JSON.stringify(doc));
     const next = scenePatch(doc, held);
-    expect(next.define).toEqual([]);
+    expect(next.define.ids.length).toBe(0);
     table.delete([...table.keys()][0]!);
     expect(applyScenePatch(next, table)).toBeNull();
   });
