@@ -1,7 +1,7 @@
 // The page's side of storage.worker.ts: one worker, started on the first write, answering each
 // write in turn. The page sends a patch of the scene's text (scene-json.ts) and counts the pieces
-// the worker holds. Where there are no workers (Node, the unit tests), or the worker fails,
-// the write runs in place with the whole text; a write is never dropped.
+// the worker holds. Where there are no workers (Node, the unit tests), when the worker fails, and
+// while the page is hidden, the write runs in place with the whole text; a write is never dropped.
 import { sceneJson, scenePatch, type HeldPieces } from './scene-json';
 import { writeRecord, type SceneSummary, type WriteOutcome } from './scene-write';
 import type { WriteAnswer, WriteRequest } from './storage.worker';
@@ -46,9 +46,16 @@ function inWorker(sceneId: string, doc: object, summary: SceneSummary, baseRevis
   });
 }
 
+/**
+ * A hidden page may be on its way out (autosave writes what is waiting when the page is hidden or
+ * closed), and a worker can be stopped with the page before its write commits: then the page
+ * writes in place.
+ */
+const pageHidden = () => typeof document !== 'undefined' && document.visibilityState === 'hidden';
+
 /** Writes record `sceneId` (see writeRecord), building its text in the worker from a patch. */
 export async function writeSceneOffThread(sceneId: string, doc: object, summary: SceneSummary, baseRevision: number): Promise<WriteOutcome> {
-  for (let attempt = 0; attempt < 2 && !unavailable; attempt++) {
+  for (let attempt = 0; attempt < 2 && !unavailable && !pageHidden(); attempt++) {
     const answer = await inWorker(sceneId, doc, summary, baseRevision);
     if (!answer) break; // the worker stopped: in place below
     if (answer.mismatch) {

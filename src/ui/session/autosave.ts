@@ -195,6 +195,9 @@ export function watchScene(): () => void {
       const { saveLeft, attach: next } = plan;
       saver.cancel();
       if (saveLeft) void enqueue(() => writeRecord(saveLeft.sceneId, saveLeft.doc));
+      // What a reload reopens is the scene this tab switched to, at once: not only once the writes
+      // queued before it (the scene left) have landed.
+      if (storedIds.has(next)) rememberTabScene(next);
       void enqueue(() => attach(next));
     }
     if (plan.schedule) saver.schedule();
