@@ -1,6 +1,9 @@
 import { defineConfig } from '@playwright/test';
 
 // Debian's Chromium, never a downloaded browser; WebGL2 through SwiftShader (see shared/DESIGN.md).
+// The page is composited in software, as Chromium does on a machine without a GPU: composited
+// through SwiftShader's GL instead, every frame of the page waited 50-300 ms on these two cores
+// (a curve drag's frame came 90 ms after the pointer; 6 ms composited in software).
 const PORT = Number(process.env.SWAY_E2E_PORT ?? 4319);
 // Which build to serve (two people testing at once can build to separate folders).
 const DIST = process.env.SWAY_DIST ?? 'dist';
@@ -35,6 +38,7 @@ export default defineConfig({
         '--no-first-run',
         '--disable-quic',
         '--no-sandbox',
+        '--disable-gpu-compositing',
       ],
     },
   },

@@ -3,7 +3,8 @@
 import { spawn } from 'node:child_process';
 import { chromium } from '@playwright/test';
 
-export const CHROMIUM_ARGS = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--no-sandbox'];
+// As playwright.config.ts: WebGL through SwiftShader, the page composited in software.
+export const CHROMIUM_ARGS = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--no-sandbox', '--disable-gpu-compositing'];
 
 /** Serves the build on `port`, launches Chromium and runs `use(page, url)`; stops both after, whatever happens. */
 export async function withBuiltApp(port, use) {
