@@ -22,8 +22,9 @@ await withBuiltApp(4391, async (page, url) => {
 
 /**
  * `initial JS`: every script of its own a fresh load of the page fetches until its viewport has
- * drawn and the network is idle (workers' scripts, parsed off the main thread, are not counted), each gzipped at level 9 as a server would send it. What loads on first use (the
- * node graph, the exports, model import) is not in it until a person asks for it.
+ * drawn and the network is idle (workers' scripts, parsed off the main thread, are not counted),
+ * each gzipped at level 9 as a server would send it. What loads on first use (the node graph, the
+ * exports, model import) is not in it until a person asks for it.
  */
 async function measureInitialScripts(page, url) {
   const { gzipSync } = await import('node:zlib');
@@ -36,10 +37,10 @@ async function measureInitialScripts(page, url) {
   await fresh.goto(url);
   await fresh.waitForFunction(() => document.querySelector('.viewport canvas') !== null);
   await fresh.waitForLoadState('networkidle');
-  const scripts = await Promise.all(bodies);
-  const gzip = scripts.reduce((sum, [, body]) => sum + gzipSync(body, { level: 9 }).length, 0);
-  const raw = scripts.reduce((sum, [, body]) => sum + body.length, 0);
-  if (process.env.SWAY_LIST_SCRIPTS) for (const [path, body] of scripts) console.log(`  ${path}: ${(gzipSync(body, { level: 9 }).length / 1024).toFixed(1)} KB gzip`);
+  const scripts = (await Promise.all(bodies)).map(([path, body]) => ({ path, raw: body.length, gzip: gzipSync(body, { level: 9 }).length }));
+  const gzip = scripts.reduce((sum, script) => sum + script.gzip, 0);
+  const raw = scripts.reduce((sum, script) => sum + script.raw, 0);
+  if (process.env.SWAY_LIST_SCRIPTS) for (const script of scripts) console.log(`  ${script.path}: ${(script.gzip / 1024).toFixed(1)} KB gzip`);
   console.log(`initial JS: ${(gzip / 1024).toFixed(0)} KB gzip (${(raw / 1024).toFixed(0)} KB) in ${scripts.length} scripts (goal ≤ 400 KB gzip)`);
   await fresh.close();
 }

@@ -2,7 +2,6 @@
 // exact time, hand each to the format's writer, report progress, and stop cleanly on Cancel.
 import type { SceneDoc } from '../engine/schema';
 import { loadCustomModel } from '../render/custom-models';
-import { builtModel } from '../render/built-models';
 import { SceneRenderer, type Background } from '../render/scene-renderer';
 import type { CameraView } from '../render/stage';
 import { ExportCancelled, frameCount, frameTime, yieldToPage, type ExportProgress, type FrameRange } from './frames';
@@ -27,7 +26,7 @@ export async function drawFrames(
   hooks: ExportHooks,
   write: (n: number, canvas: HTMLCanvasElement) => Promise<void> | void,
 ): Promise<number> {
-  const renderer = await SceneRenderer.create(doc, { ...options, bundledModel: builtModel, customModel: loadCustomModel });
+  const renderer = await SceneRenderer.create(doc, { ...options, customModel: loadCustomModel });
   const total = frameCount(options.range);
   const began = performance.now();
   try {

@@ -74,28 +74,29 @@ export interface HeldPieces {
 const runs = new WeakMap<readonly unknown[], { ids: Int32Array; length: number }>();
 
 export function scenePatch(doc: object, held: HeldPieces): ScenePatch {
-  const patch: ScenePatch = { parts: [], define: { ids: new Int32Array(0), lengths: new Int32Array(0), text: '' }, reset: false, length: 0 };
+  const parts: ScenePatch['parts'] = [];
+  let length = 0;
   const defineIds: number[] = [];
   const defineTexts: string[] = [];
   let literal: string[] = [];
   let piecesInScene = 0;
   const text = (fragment: string) => {
     literal.push(fragment);
-    patch.length += fragment.length;
+    length += fragment.length;
   };
   const run = (list: readonly object[]) => {
     let cached = runs.get(list);
     if (!cached) {
       const ids = new Int32Array(list.length);
-      let length = Math.max(0, list.length - 1); // the commas
+      let runLength = Math.max(0, list.length - 1); // the commas
       for (let i = 0; i < list.length; i++) {
         const item = list[i]!;
         let id = pieceIds.get(item);
         if (id === undefined) pieceIds.set(item, (id = nextPieceId++));
         ids[i] = id;
-        length += elementJson(item, CACHED_DEPTH).length;
+        runLength += elementJson(item, CACHED_DEPTH).length;
       }
-      runs.set(list, (cached = { ids, length }));
+      runs.set(list, (cached = { ids, length: runLength }));
     }
     for (let i = 0; i < cached.ids.length; i++) {
       const id = cached.ids[i]!;
@@ -104,10 +105,10 @@ export function scenePatch(doc: object, held: HeldPieces): ScenePatch {
       defineTexts.push(elementJson(list[i], CACHED_DEPTH));
       held.ids.add(id);
     }
-    if (literal.length > 0) patch.parts.push(literal.join(''));
+    if (literal.length > 0) parts.push(literal.join(''));
     literal = [];
-    patch.parts.push(cached.ids);
-    patch.length += cached.length;
+    parts.push(cached.ids);
+    length += cached.length;
     piecesInScene += cached.ids.length;
   };
   const object = (value: object, depth: number) => {
@@ -136,15 +137,15 @@ export function scenePatch(doc: object, held: HeldPieces): ScenePatch {
     text('}');
   };
   object(doc, 0);
-  if (literal.length > 0) patch.parts.push(literal.join(''));
-  // One string and two number lists cross to the worker as three copies, not one per piece.
-  patch.define = { ids: Int32Array.from(defineIds), lengths: Int32Array.from(defineTexts, (text) => text.length), text: defineTexts.join('') };
+  if (literal.length > 0) parts.push(literal.join(''));
   // Pieces of documents long gone pile up in the receiver: start over when they outnumber the scene's.
   if (held.ids.size > 2 * piecesInScene + 1000) {
     held.ids.clear();
     return { ...scenePatch(doc, held), reset: true };
   }
-  return patch;
+  // One string and two number lists cross to the worker as three copies, not one per piece.
+  const define = { ids: Int32Array.from(defineIds), lengths: Int32Array.from(defineTexts, (piece) => piece.length), text: defineTexts.join('') };
+  return { parts, define, reset: false, length };
 }
 
 /** The receiver's side: adds the patch's pieces to `table` and assembles the text (null if a piece is missing or the length is wrong). */

@@ -100,7 +100,6 @@ export function repairEntry(rawEntry: unknown, rawRecord: unknown, id: string): 
   };
 }
 
-/** The entry of a document saved now. */
 export type WriteDecision = { write: true; revision: number } | { write: false; why: 'newer' | 'damaged'; storedRevision?: number };
 
 /**

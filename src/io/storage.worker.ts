@@ -4,7 +4,7 @@
 // does not hold yet, and how to put the text together; the worker runs the same transaction the
 // page would (scene-write.ts).
 import { applyScenePatch, type ScenePatch } from './scene-json';
-import { writeRecord, type SceneSummary } from './scene-write';
+import { writeRecord, type SceneSummary, type WriteOutcome } from './scene-write';
 
 export interface WriteRequest {
   id: number;
@@ -14,7 +14,7 @@ export interface WriteRequest {
   baseRevision: number;
 }
 
-export type WriteAnswer = { id: number; outcome?: import('./scene-write').WriteOutcome; error?: { name: string; message: string }; mismatch?: true };
+export type WriteAnswer = { id: number; outcome?: WriteOutcome; error?: { name: string; message: string }; mismatch?: true };
 
 // The DOM typings describe a window's postMessage; in a worker it takes just the message.
 const scope = self as unknown as { onmessage: (event: MessageEvent<WriteRequest>) => void; postMessage(message: WriteAnswer): void };

@@ -7,7 +7,6 @@ import { contactMarkers, type ContactMarker } from '../engine/collision/sweep';
 import type { SceneDoc, Vec3 } from '../engine/schema';
 import { SceneRenderer, type Background } from '../render/scene-renderer';
 import { cameraViewOf } from '../render/stage';
-import { builtModel } from '../render/built-models';
 import { VisitorOrbit } from './visitor-orbit';
 import { loadScene, type SceneSource } from './load-scene';
 
@@ -149,7 +148,7 @@ class ScenePlayer extends EventTarget implements Player {
     }
     const doc = result.doc;
     const [width, height] = canvasSize(this.canvas);
-    const renderer = await SceneRenderer.create(doc, { canvas: this.canvas, width, height, camera: cameraViewOf(doc.settings.camera), background: this.options.background, pixelRatio: 1, bundledModel: builtModel });
+    const renderer = await SceneRenderer.create(doc, { canvas: this.canvas, width, height, camera: cameraViewOf(doc.settings.camera), background: this.options.background, pixelRatio: 1 });
     if (this.disposed) {
       renderer.dispose();
       return false;

@@ -13,6 +13,3 @@ export function bundledGeometry(model: string): BufferGeometry {
   if (!geometry) built.set(model, (geometry = buildBundledModel(model)));
   return geometry;
 }
-
-/** The same, as SceneRenderer's `bundledModel` source takes it. */
-export const builtModel = async (model: string): Promise<BufferGeometry> => bundledGeometry(model);

@@ -8,6 +8,7 @@ import { evaluate } from '../engine/evaluate';
 import { objectBox } from '../engine/model-box';
 import type { SceneDoc, SceneObject } from '../engine/schema';
 import type { ImportedModel } from '../io/model-import';
+import { bundledGeometry } from './built-models';
 import { MeshRegistry } from './mesh-registry';
 import { placeholderGeometry } from './models';
 import { bundledLook, customLook, disposeLook, type ObjectLook } from './object-look';
@@ -25,8 +26,6 @@ export interface SceneRendererOptions {
   background?: Background;
   camera?: CameraView;
   pixelRatio?: number;
-  /** A bundled model's geometry by name (fetched by the editor, built by the player); renders must not change it. */
-  bundledModel: (model: string) => Promise<BufferGeometry>;
   /** A brought model's parsed file by content hash; without it (or when it has none) a grey box stands in. */
   customModel?: (hash: string) => Promise<ImportedModel | undefined>;
 }
@@ -128,7 +127,7 @@ export class SceneRenderer {
     this.renderer.forceContextLoss();
   }
 
-  private async addObject(object: SceneObject, { bundledModel, customModel }: SceneRendererOptions): Promise<void> {
+  private async addObject(object: SceneObject, { customModel }: SceneRendererOptions): Promise<void> {
     let geometry: BufferGeometry;
     let look: ObjectLook;
     let ownsGeometry = false;
@@ -139,7 +138,7 @@ export class SceneRenderer {
       geometry = model ? model.geometry : placeholderGeometry(box);
       ownsGeometry = !model;
     } else {
-      geometry = await bundledModel(object.model);
+      geometry = bundledGeometry(object.model);
       look = bundledLook(modelBox(object.model), object.color);
     }
     const mesh = new Mesh(geometry, look.surfaces.length === 1 ? look.surfaces[0] : look.surfaces);
