@@ -87,3 +87,16 @@ export function issueText(issue: Issue): string {
 export function formatIssue(issue: Issue, prefix: JsonPath = []): string {
   return `${formatPath([...prefix, ...issue.path])}: ${issueText(issue)}`;
 }
+
+/** One problem line for an element that failed: its first issue, and how many more there were. */
+export function formatProblem(error: { issues: readonly Issue[] }, where: JsonPath): string {
+  const [first, ...rest] = error.issues;
+  const more = rest.length ? ` (and ${rest.length} more problem${rest.length === 1 ? '' : 's'})` : '';
+  return `${formatIssue(first!, where)}${more}`;
+}
+
+/** How a dropped element is named: its kind, and its id when it has one (`clip "c-3"`). */
+export function elementLabel(kind: string, raw: unknown): string {
+  const id = (raw as { id?: unknown } | null)?.id;
+  return typeof raw === 'object' && raw !== null && typeof id === 'string' ? `${kind} "${id.slice(0, 64)}"` : kind;
+}

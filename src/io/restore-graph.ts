@@ -4,7 +4,7 @@
 import { z } from 'zod/mini';
 import { connectionProblem, edgeIntoInput } from '../engine/graph-rules';
 import { graphEdgeSchema, graphNodeSchema, graphSchema, LIMITS, type GraphEdge, type NodeGraph } from '../engine/schema';
-import { formatIssue, type JsonPath } from './issue-messages';
+import { elementLabel, formatProblem, type JsonPath } from './issue-messages';
 
 type Warn = (message: string) => void;
 
@@ -18,19 +18,12 @@ export type GraphShell = z.infer<typeof graphShellSchema>;
 /** A graph whose edges are still raw: they are checked after node ids are made unique. */
 export type GraphWithRawEdges = Omit<NodeGraph, 'edges'> & { edges: unknown[] };
 
-function firstProblem(error: z.core.$ZodError, where: JsonPath): string {
-  const [first, ...rest] = error.issues;
-  return `${formatIssue(first!, where)}${rest.length ? ` (and ${rest.length} more problem${rest.length === 1 ? '' : 's'})` : ''}`;
-}
-
-const idOf = (raw: unknown) => (typeof raw === 'object' && raw !== null && typeof (raw as { id?: unknown }).id === 'string' ? ` "${(raw as { id: string }).id.slice(0, 64)}"` : '');
-
 export function restoreGraphNodes(shell: GraphShell, index: number, warn: Warn): GraphWithRawEdges {
   const nodes: NodeGraph['nodes'] = [];
   shell.nodes.forEach((raw, n) => {
     const result = graphNodeSchema.safeParse(raw, { reportInput: true });
     if (result.success) nodes.push(result.data);
-    else warn(`${firstProblem(result.error, ['graphs', index, 'nodes', n])}; dropped node${idOf(raw)}`);
+    else warn(`${formatProblem(result.error, ['graphs', index, 'nodes', n])}; dropped ${elementLabel('node', raw)}`);
   });
   return { ...shell, nodes };
 }
@@ -41,7 +34,7 @@ export function restoreGraphEdges(graph: GraphWithRawEdges, index: number, warn:
   graph.edges.forEach((raw, e) => {
     const where: JsonPath = ['graphs', index, 'edges', e];
     const result = graphEdgeSchema.safeParse(raw, { reportInput: true });
-    if (!result.success) return warn(`${firstProblem(result.error, where)}; dropped edge${idOf(raw)}`);
+    if (!result.success) return warn(`${formatProblem(result.error, where)}; dropped ${elementLabel('edge', raw)}`);
     const edge: GraphEdge = result.data;
     const problem = edgeIds.has(edge.id) ? 'its id is used by another edge' : connectionProblem(restored, edge) ?? (edgeIntoInput(restored, edge) ? 'that input is already connected' : null);
     if (problem) return warn(`graphs[${index}].edges[${e}]: ${problem}; dropped edge "${edge.id}"`);

@@ -7,11 +7,8 @@
 // one that cannot be repaired is dropped with a warning naming it and why, while the rest of the
 // scene loads.
 import { z } from 'zod/mini';
-import { resolveTrackCluster } from '../engine/cluster';
 import { shapeCorners, shapePoints } from '../engine/path-shapes';
-import { clipParamsSchema, isStylization, STYLIZATIONS } from '../engine/registry';
 import {
-  clipSchema,
   groupSchema,
   LIMITS,
   objectSchema,
@@ -19,18 +16,15 @@ import {
   SCENE_FORMAT,
   SCENE_VERSION,
   settingsSchema,
-  trackSchema,
-  type Clip,
-  type ClipParams,
   type SceneDoc,
-  type Track,
 } from '../engine/schema';
-import { formatIssue, formatPath, describeValue, type JsonPath } from './issue-messages';
+import { describeValue, elementLabel, formatIssue, formatProblem, type JsonPath } from './issue-messages';
 import { migrate, type RawDoc } from './migrations';
 import { repairDuplicateIds } from './repair-ids';
 import { describeJsonError } from './json-error';
 import { jsonByteLength, utf8Length } from './object-size';
 import { graphShellSchema, restoreGraphEdges, restoreGraphNodes } from './restore-graph';
+import { restoreTrack } from './restore-tracks';
 
 export const MAX_DOCUMENT_BYTES = 8 * 1024 * 1024;
 /** How deep a document that arrives as an object may nest (a scene needs about 8 levels). */
@@ -176,7 +170,7 @@ function parseUnsafe(input: unknown): ParseResult {
   };
   restoreGroupMembers(doc, groups, report);
   const tracks = lists.tracks.flatMap((raw, index) => {
-    const restored = restoreTrack(doc, raw, index, report);
+    const restored = restoreTrack(doc, raw, index, (m) => report.warn(m));
     return restored ? [{ item: restored.track, index, clipIndex: restored.clipIndex }] : [];
   });
   repairDuplicateIds({ tracks }, report);
@@ -215,23 +209,11 @@ function fail(errors: string[]): ParseResult {
 
 const isRecord = (value: unknown): value is Record<string, unknown> => typeof value === 'object' && value !== null && !Array.isArray(value);
 
-/** One problem line for a failed element: its first issue, and how many more there were. */
-function problemOf(error: z.core.$ZodError, where: JsonPath): string {
-  const [first, ...rest] = error.issues;
-  const more = rest.length ? ` (and ${rest.length} more problem${rest.length === 1 ? '' : 's'})` : '';
-  return `${formatIssue(first!, where)}${more}`;
-}
-
-function labelOf(kind: string, raw: unknown): string {
-  const id = isRecord(raw) && typeof raw.id === 'string' ? ` "${raw.id.slice(0, 64)}"` : '';
-  return `${kind}${id}`;
-}
-
 function restoreField<T>(schema: z.ZodMiniType<T>, value: unknown, fallback: T, where: JsonPath, report: Report): T {
   if (value === undefined) return fallback;
   const result = schema.safeParse(value, { reportInput: true });
   if (result.success) return result.data;
-  report.warn(`${problemOf(result.error, where)}; ${fallback === undefined ? 'left it out' : `using ${JSON.stringify(fallback)}`}`);
+  report.warn(`${formatProblem(result.error, where)}; ${fallback === undefined ? 'left it out' : `using ${JSON.stringify(fallback)}`}`);
   return fallback;
 }
 
@@ -257,7 +239,7 @@ function restoreList<T>(schema: z.ZodMiniType<T>, raws: readonly unknown[], list
   raws.forEach((raw, index) => {
     const result = schema.safeParse(raw, { reportInput: true });
     if (result.success) entries.push({ item: result.data, index });
-    else report.warn(`${problemOf(result.error, [listName, index])}; dropped ${labelOf(kind, raw)}`);
+    else report.warn(`${formatProblem(result.error, [listName, index])}; dropped ${elementLabel(kind, raw)}`);
   });
   return entries;
 }
@@ -272,131 +254,4 @@ function restoreGroupMembers(doc: SceneDoc, groups: readonly Entry<SceneDoc['gro
     });
     group.members = [...new Set(members)];
   }
-}
-
-const trackShellSchema = z.extend(trackSchema, { stylization: z.string(), clips: z.array(z.unknown()) });
-
-/**
- * A track with its clips: dropped whole when its stylization is unknown, its target is missing or
- * its graph does not resolve; otherwise each clip is validated against the Action its cluster
- * actually runs, and a clip that cannot be repaired is dropped.
- */
-function restoreTrack(doc: SceneDoc, raw: unknown, index: number, report: Report): { track: Track; clipIndex: number[] } | null {
-  const where: JsonPath = ['tracks', index];
-  const shell = trackShellSchema.safeParse(raw, { reportInput: true });
-  if (!shell.success) {
-    report.warn(`${problemOf(shell.error, where)}; dropped ${labelOf('track', raw)}`);
-    return null;
-  }
-  const { stylization, clips: rawClips, ...rest } = shell.data;
-  const label = `track "${rest.id}"`;
-  if (!isStylization(stylization)) {
-    report.warn(`${formatPath([...where, 'stylization'])}: no stylization ${describeValue(stylization)} in this version of Sway (it knows ${STYLIZATIONS.join(', ')}); dropped ${label}`);
-    return null;
-  }
-  const targets = rest.target.kind === 'object' ? doc.objects : doc.groups;
-  if (!targets.some((t) => t.id === rest.target.id)) {
-    report.warn(`${formatPath([...where, 'target', 'id'])}: no ${rest.target.kind} "${rest.target.id}" in this scene; dropped ${label}`);
-    return null;
-  }
-  const resolution = resolveTrackCluster(doc, { graphId: rest.graphId, stylization });
-  if (!resolution.ok && !resolution.incomplete) {
-    report.warn(`${formatPath([...where, 'graphId'])}: ${resolution.problem}; dropped ${label}`);
-    return null;
-  }
-  // An incomplete cluster (a graph mid-edit) runs nothing; its clips keep the parameters they
-  // had, checked only for shape, until a connection completes it and remaps them.
-  const action = resolution.ok ? resolution.cluster.action : null;
-  const schema = action ? clipParamsSchema(stylization, action) : null;
-  const pathIds = new Set(doc.paths.map((p) => p.id));
-  const clips: Entry<Clip>[] = [];
-  rawClips.forEach((rawClip, clipIndex) => {
-    const clip = restoreClip(schema, rawClip, [...where, 'clips', clipIndex], report);
-    if (!clip) return;
-    if (action === 'motionPath' && !pathIds.has(clip.params.pathId as string)) {
-      report.warn(`${formatPath([...where, 'clips', clipIndex, 'params', 'pathId'])}: no motion path "${String(clip.params.pathId)}" in this scene; dropped clip "${clip.id}"`);
-      return;
-    }
-    clips.push({ item: clip, index: clipIndex });
-  });
-  clips.sort((a, b) => a.item.start - b.item.start);
-  const kept: Clip[] = [];
-  const clipIndex: number[] = [];
-  for (const { item: clip, index: original } of clips) {
-    const previous = kept[kept.length - 1];
-    if (previous && clip.start < previous.start + previous.duration - 1e-9) {
-      report.warn(
-        `${formatPath([...where, 'clips'])}: clip "${clip.id}" starts at ${clip.start}s, inside clip "${previous.id}" (${previous.start}s–${previous.start + previous.duration}s); clips of one track may not overlap, so it was dropped`,
-      );
-      continue;
-    }
-    kept.push(clip);
-    clipIndex.push(original);
-  }
-  return { track: { ...rest, stylization, clips: kept }, clipIndex };
-}
-
-/** The parameters of a clip whose cluster is incomplete: a few plain values, none nested deeper than a vector. */
-const MAX_LOOSE_PARAMS = 32;
-const looseValue = z.union([z.number(), z.boolean(), z.string().check(z.maxLength(LIMITS.nameLength)), z.array(z.number()).check(z.maxLength(4))]);
-const looseParamsSchema = z.record(z.string().check(z.maxLength(64)), looseValue).check(z.refine((params) => Object.keys(params).length <= MAX_LOOSE_PARAMS, `expected at most ${MAX_LOOSE_PARAMS} parameters`));
-
-function restoreClip(paramsSchema: z.ZodMiniObject | null, raw: unknown, where: JsonPath, report: Report): Clip | null {
-  const result = clipSchema.safeParse(raw, { reportInput: true });
-  if (!result.success) {
-    report.warn(`${problemOf(result.error, where)}; dropped ${labelOf('clip', raw)}`);
-    return null;
-  }
-  const clip = result.data;
-  if (clip.start + clip.duration > LIMITS.durationSeconds) {
-    report.warn(`${formatPath([...where, 'duration'])}: the clip would end at ${clip.start + clip.duration}s, after the ${LIMITS.durationSeconds}s a scene may last; dropped clip "${clip.id}"`);
-    return null;
-  }
-  const params = paramsSchema ? restoreParams(paramsSchema, clip.params, [...where, 'params'], report) : restoreLooseParams(clip.params, [...where, 'params']);
-  if (!params.ok) {
-    report.warn(`${params.problem}; dropped clip "${clip.id}"`);
-    return null;
-  }
-  return { ...clip, params: params.value };
-}
-
-function restoreLooseParams(params: ClipParams, where: JsonPath): { ok: true; value: ClipParams } | { ok: false; problem: string } {
-  const result = looseParamsSchema.safeParse(params, { reportInput: true });
-  return result.success ? { ok: true, value: result.data } : { ok: false, problem: problemOf(result.error, where) };
-}
-
-const CLAMP_ATTEMPTS = 4;
-
-/**
- * Validates a clip's parameters against its cluster's schema. Unknown keys are left behind before
- * anything is copied (so a deeply nested stray value costs nothing); numbers out of range are
- * clamped to the limit with a warning; anything else fails.
- */
-function restoreParams(schema: z.ZodMiniObject, params: ClipParams, where: JsonPath, report: Report): { ok: true; value: ClipParams } | { ok: false; problem: string } {
-  // Known keys only, one level copied (parameters are at most vectors), so clamping never writes
-  // into the caller's input.
-  let candidate: Record<string, unknown> = {};
-  for (const key of Object.keys(schema.shape)) {
-    if (Object.hasOwn(params, key)) candidate[key] = Array.isArray(params[key]) ? [...(params[key] as unknown[])] : params[key];
-  }
-  for (let attempt = 0; attempt < CLAMP_ATTEMPTS; attempt++) {
-    const result = schema.safeParse(candidate, { reportInput: true });
-    if (result.success) return { ok: true, value: result.data as ClipParams };
-    const issues = result.error.issues;
-    const rangeOnly = issues.every((issue) => (issue.code === 'too_small' || issue.code === 'too_big') && issue.origin === 'number');
-    if (!rangeOnly || attempt === CLAMP_ATTEMPTS - 1) return { ok: false, problem: problemOf(result.error, where) };
-    candidate = { ...candidate };
-    for (const issue of issues) {
-      const limit = Number(issue.code === 'too_small' ? issue.minimum : (issue as { maximum?: unknown }).maximum);
-      setAt(candidate, issue.path, limit);
-      report.warn(`${formatIssue(issue, where)}; set to ${limit}`);
-    }
-  }
-  return { ok: false, problem: `${formatPath(where)}: could not be repaired` };
-}
-
-function setAt(target: Record<string, unknown>, path: ReadonlyArray<PropertyKey>, value: unknown): void {
-  let node: Record<PropertyKey, unknown> = target;
-  for (let i = 0; i < path.length - 1; i++) node = node[path[i] as string] as Record<PropertyKey, unknown>;
-  node[path[path.length - 1] as string] = value;
 }
