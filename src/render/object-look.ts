@@ -35,6 +35,19 @@ export function disposeLook(look: ObjectLook): void {
   look.depth.dispose();
 }
 
+/** How long a removed mesh's look outlives it (disposeLookSoon). */
+const LOOK_RELEASE_MS = 1000;
+
+/**
+ * Disposes a removed mesh's look a moment later, when the meshes that took its place have drawn.
+ * three deletes a shader program once no material uses it, and every FFD material shares one
+ * (ffd-material.ts): released at once, the looks of an opened scene (all new) would compile it
+ * again, in a software renderer the slowest part of the first frame (about 150 ms).
+ */
+export function disposeLookSoon(look: ObjectLook): void {
+  setTimeout(() => disposeLook(look), LOOK_RELEASE_MS);
+}
+
 function depthMaterial(uniforms: FfdUniforms): MeshDepthMaterial {
   const depth = new MeshDepthMaterial({ depthPacking: RGBADepthPacking });
   patch(depth, uniforms, false);

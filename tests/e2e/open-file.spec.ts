@@ -1,5 +1,5 @@
 import { expect, test } from '@playwright/test';
-import { findColour, nextFrames, openApp, openFile, setTime } from './canvas';
+import { findColour, nextFrames, openApp, openFile, setTime, waitForColour } from './canvas';
 import demo from '../../src/io/demo-scene.json' with { type: 'json' };
 
 test('a file with a broken clip loads the rest, names what was dropped, and undo brings the old scene back', async ({ page }) => {
@@ -110,4 +110,30 @@ test('a scene at the clip limit opens, and Play answers within a second', async 
   await page.getByRole('button', { name: 'Play' }).click();
   await expect(readout).not.toHaveText(before ?? '', { timeout: 1000 });
   await page.getByRole('button', { name: 'Pause' }).click();
+});
+
+test('a scene of other models opens on the shader programs the viewport already has', async ({ page }) => {
+  // Compiling a program is the slowest part of a first frame on a software renderer: every object
+  // shares the FFD programs, and the shadow pass's program is the same before and after an open.
+  await page.addInitScript(() => ((window as { __swayShaderPrograms?: number }).__swayShaderPrograms = 0));
+  await openApp(page);
+  await nextFrames(page, 3);
+  const programs = () => page.evaluate(() => (window as { __swayShaderPrograms?: number }).__swayShaderPrograms);
+  const before = await programs();
+  expect(before).toBeGreaterThan(0);
+  const ducks = {
+    format: 'sway-scene', version: 1, name: 'Ducks and a ring', settings: { fps: 30, duration: 4 },
+    objects: [
+      { id: 'duck-1', name: 'Duck', model: 'duck', color: '#e8412c', position: [0, 0.5, 0] },
+      { id: 'ring-1', name: 'Ring', model: 'torus', color: '#3d8fd6', position: [2, 0.5, 0] },
+    ],
+    tracks: [{ id: 'bend-1', target: { kind: 'object', id: 'duck-1' }, stylization: 'bend', clips: [{ id: 'b1', start: 0, duration: 2, params: { bendFactor: 0.4 } }] }],
+  };
+  await openFile(page, 'ducks.json', JSON.stringify(ducks));
+  await expect(page.getByRole('textbox', { name: 'Scene name' })).toHaveValue('Ducks and a ring');
+  // Drawn: the red duck and the blue ring, shadows and all, with no program compiled for them.
+  await waitForColour(page, 'red');
+  await waitForColour(page, 'blue');
+  await setTime(page, 1);
+  expect(await programs()).toBe(before);
 });

@@ -7,7 +7,7 @@ import { evaluate } from '../../engine/evaluate';
 import { advancePlayhead, usePlayback } from '../../store/playback';
 import { useScene } from '../../store/scene-store';
 import { useStoreSubscription } from '../hooks/useStoreSubscription';
-import { recordFrameDrawn, recordFrameStart } from './frame-probe';
+import { recordFrameDrawn, recordFrameStart, recordShaderPrograms } from './frame-probe';
 import { liveContacts } from './live-contacts';
 import type { MeshRegistry } from '../../render/mesh-registry';
 
@@ -36,6 +36,7 @@ export function PoseDriver({ registry }: { registry: MeshRegistry }) {
   useFrame(({ gl, scene, camera }) => {
     gl.render(scene, camera);
     recordFrameDrawn();
+    recordShaderPrograms(gl.info.programs);
   }, 1);
 
   return null;

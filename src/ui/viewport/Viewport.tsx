@@ -1,5 +1,6 @@
 import { Canvas } from '@react-three/fiber';
 import { Suspense, useEffect, useRef, useState } from 'react';
+import { Object3D } from 'three';
 import { useScene } from '../../store/scene-store';
 import { useUi, type GizmoMode } from '../../store/ui-store';
 import { TransformGizmo, gizmoEngaged } from './TransformGizmo';
@@ -47,7 +48,15 @@ export function Viewport() {
         gl={{ preserveDrawingBuffer: true, antialias: true }}
         camera={{ position: DEFAULT_CAMERA.position, fov: DEFAULT_CAMERA.fov, near: DEFAULT_CAMERA.near, far: DEFAULT_CAMERA.far }}
         // The stage's renderer settings, as the exports and the player set them (render/stage.ts).
-        onCreated={({ gl }) => configureRenderer(gl)}
+        // Then the stage's lights set up before the first frame (compiling nothing: an empty object
+        // against the scene). three draws the shadow pass before it sets up a frame's lights, so on
+        // a first frame the depth materials would compile for a stage without lights, and every
+        // later one (an opened scene's, an added object's) a second program for the stage with them;
+        // on a software renderer the first such frame stalls the page about 100 ms.
+        onCreated={({ gl, scene, camera }) => {
+          configureRenderer(gl);
+          gl.compile(new Object3D(), camera, scene);
+        }}
         // Path lines and vertex handles are picked within a few centimetres (world units).
         raycaster={{ params: { Line: { threshold: 0.06 }, Points: { threshold: 0.12 } } as never }}
         onPointerMissed={() => !gizmoEngaged() && useUi.getState().selectObject(null)}
