@@ -8,7 +8,8 @@ import type { SceneDoc } from '../../engine/schema';
 import { useContacts } from '../../store/contacts';
 import { useScene } from '../../store/scene-store';
 import { useUi } from '../../store/ui-store';
-import type { SweepReply, SweepRequest } from './sweep-protocol';
+import { sceneJson } from '../../io/scene-json';
+import type { SweepMessage, SweepReply } from './sweep-protocol';
 
 const cache = new WeakMap<SceneDoc, ContactMarker[]>();
 
@@ -27,12 +28,27 @@ export function watchContacts(): () => void {
     return markers !== undefined;
   };
   let lastRequested: SceneDoc | null = null;
-  const request = (doc: SceneDoc) => {
-    if (show(doc) || doc === lastRequested) return;
-    lastRequested = doc;
+  // The document is sent in a task of its own, not in the one that changed it (opening a scene at
+  // the clip limit is long enough already); documents that follow within that task are sent once.
+  let unsent: SceneDoc | null = null;
+  let sendTimer: ReturnType<typeof setTimeout> | undefined;
+  const send = () => {
+    const doc = unsent;
+    unsent = null;
+    if (!doc) return;
     const id = nextId++;
     requested.set(id, doc);
-    worker.postMessage({ id, doc } satisfies SweepRequest);
+    worker.postMessage({ id, text: sceneJson(doc) } satisfies SweepMessage);
+  };
+  const request = (doc: SceneDoc) => {
+    if (show(doc)) {
+      if (unsent) lastRequested = unsent = null;
+      return;
+    }
+    if (doc === lastRequested) return;
+    lastRequested = doc;
+    if (!unsent) sendTimer = setTimeout(send, 0);
+    unsent = doc;
     useContacts.setState({ sweeping: true });
   };
   worker.onmessage = (event: MessageEvent<SweepReply>) => {
@@ -60,6 +76,7 @@ export function watchContacts(): () => void {
   });
   return () => {
     stop();
+    clearTimeout(sendTimer);
     worker.terminate();
   };
 }
