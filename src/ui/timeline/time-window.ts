@@ -17,7 +17,10 @@ export function inWindow(timeWindow: TimeWindow, start: number, end: number): bo
 
 /** The window of `body` (the scrolling timeline) at `zoom` px per second, kept up to date on scroll and resize. */
 export function useTimeWindow(body: RefObject<HTMLElement | null>, zoom: number): TimeWindow {
-  const [timeWindow, setWindow] = useState<TimeWindow>(() => ({ start: 0, end: 4000 / zoom }));
+  // Set from the element's size before the first paint (the layout effect below); until then,
+  // nothing is drawn rather than a guess (a guess wider than the view would stay drawn: the window
+  // moves only when the view nears its edge).
+  const [timeWindow, setWindow] = useState<TimeWindow>({ start: 0, end: 0 });
   useLayoutEffect(() => {
     const element = body.current;
     if (!element) return;
