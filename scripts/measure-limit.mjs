@@ -7,7 +7,9 @@
 // connected to its first frame drawn. And first, `initial JS`: the scripts the app's page loads
 // before it is ready (issue 25). `node scripts/measure-limit.mjs load`, `… limit`, `… export` or
 // `… player` (after `npm run build`) runs one part only.
-import { stat } from 'node:fs/promises';
+import { mkdtemp, stat, writeFile } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { withBuiltApp } from './built-app.mjs';
 
 const only = process.argv[2];
@@ -102,7 +104,11 @@ async function measure(page) {
   let started = await now();
   const chooser = page.waitForEvent('filechooser');
   await page.getByRole('button', { name: 'Open…' }).click();
-  await (await chooser).setFiles({ name: 'limit.json', mimeType: 'application/json', buffer: Buffer.from(text) });
+  // From a file on disk, as a person picks one: given as a buffer, Playwright decodes it inside the
+  // page, a 200 ms task of its own that is no part of opening.
+  const file = join(await mkdtemp(join(tmpdir(), 'sway-limit-')), 'limit.json');
+  await writeFile(file, text);
+  await (await chooser).setFiles(file);
   await sceneName('At the limit');
   await report('open 16,000 clips (scene name shown)', started, await now());
 
