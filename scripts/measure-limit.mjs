@@ -144,15 +144,22 @@ async function measure(page) {
   const autosaves = () => page.evaluate(() => performance.getEntriesByName('sway autosave').map((entry) => entry.duration));
   await page.waitForTimeout(1500); // the open's own write has landed
   const costs = [];
+  const longestAfterMove = [];
   for (let edit = 0; edit < 5; edit++) {
     const before = (await autosaves()).length;
     await page.locator('[data-clip-id]').nth(edit * 2).click();
+    const moved = await now();
     await page.keyboard.press('ArrowRight');
     await page.waitForFunction((count) => performance.getEntriesByName('sway autosave').length > count, before, { timeout: 30_000, polling: 50 });
     costs.push((await autosaves()).at(-1));
+    await page.waitForTimeout(500);
+    const tasks = (await page.evaluate(() => window.longTasks)).filter(([start]) => start >= moved);
+    longestAfterMove.push(Math.max(0, ...tasks.map(([, duration]) => duration)));
   }
   costs.sort((a, b) => a - b);
+  longestAfterMove.sort((a, b) => a - b);
   console.log(`autosave after a clip move: ${costs[2].toFixed(1)} ms median on the main thread (${costs[0].toFixed(1)}–${costs[4].toFixed(1)}, 5 edits; goal ≤ 16 ms)`);
+  console.log(`clip move (ArrowRight): longest task ${Math.round(longestAfterMove[2])} ms median (${Math.round(longestAfterMove[0])}–${Math.round(longestAfterMove[4])}; 0: none of 50 ms or more), the edit, its render and frame, autosave and the contact sweep's request`);
 }
 
 /** Export ▾ → Video… of the demo scene at 720p, the whole scene (4 s at 30 fps: 120 frames), per format. */
