@@ -115,6 +115,21 @@ const [principlesFigure, principlesMixer] = measure([(i) => evaluate(principles,
 report('evaluate principles stress', principlesFigure!);
 console.log(`# evaluate principles stress / mixer stress: ${(principlesFigure!.median / principlesMixer!.median).toFixed(2)}× (medians, same run)`);
 
+// Where the principles' cost is: the same scene with some stylizations' tracks left out. Arc and
+// follow through are the two lattice writers that meet on every object (so the composition guard
+// runs only while both are there).
+const principlesWithout = (left: string[]) => {
+  const input = principlesStressInput() as { tracks: { stylization: string }[] };
+  input.tracks = input.tracks.filter((track) => !left.includes(track.stylization));
+  const result = parseScene(input);
+  if (!result.ok) throw new Error(result.errors.join('\n'));
+  return result.doc;
+};
+const withoutCases = [['arc'], ['followThrough'], ['arc', 'followThrough']].map((left) => [left, principlesWithout(left)] as const);
+measure([(i) => evaluate(principles, principlesTime(i)), ...withoutCases.map(([, doc]) => (i: number) => evaluate(doc, principlesTime(i)))]).forEach((figure, n) => {
+  report(n === 0 ? 'evaluate principles stress (again, beside the next)' : `evaluate principles stress without ${withoutCases[n - 1]![0].join(' and ')}`, figure);
+});
+
 // For scale, not a target: keyframe playback of the stress scene's lattices as well as its
 // transforms (what the transform-only mixer above leaves out). Measured alone, after the others:
 // its 23 MB of keyframes would crowd the cache of whatever ran beside it.
