@@ -37,6 +37,7 @@ export function disposeLook(look: ObjectLook): void {
 
 /** How long a removed mesh's look outlives it (disposeLookSoon). */
 const LOOK_RELEASE_MS = 1000;
+const releasing = new Map<ObjectLook, ReturnType<typeof setTimeout>>();
 
 /**
  * Disposes a removed mesh's look a moment later, when the meshes that took its place have drawn.
@@ -45,7 +46,19 @@ const LOOK_RELEASE_MS = 1000;
  * again, in a software renderer the slowest part of the first frame (about 150 ms).
  */
 export function disposeLookSoon(look: ObjectLook): void {
-  setTimeout(() => disposeLook(look), LOOK_RELEASE_MS);
+  keepLook(look);
+  releasing.set(look, setTimeout(() => {
+    releasing.delete(look);
+    disposeLook(look);
+  }, LOOK_RELEASE_MS));
+}
+
+/** Cancels a look's disposeLookSoon: its mesh is back (React's StrictMode mounts every effect twice in development). */
+export function keepLook(look: ObjectLook): void {
+  const timer = releasing.get(look);
+  if (timer === undefined) return;
+  clearTimeout(timer);
+  releasing.delete(look);
 }
 
 function depthMaterial(uniforms: FfdUniforms): MeshDepthMaterial {

@@ -11,7 +11,7 @@ import type { ImportedModel } from '../../io/model-import';
 import { useUi } from '../../store/ui-store';
 import { loadCustomModel } from '../../render/custom-models';
 import { placeholderGeometry } from '../../render/models';
-import { customLook, disposeLookSoon } from '../../render/object-look';
+import { customLook, disposeLookSoon, keepLook } from '../../render/object-look';
 import { LatticeCage } from './LatticeCage';
 import { TrailMesh } from './TrailMesh';
 import type { MeshRegistry } from '../../render/mesh-registry';
@@ -49,9 +49,12 @@ export function CustomModelMesh({ object, selected, registry }: Props) {
   useEffect(() => {
     for (const surface of surfaces) surface.emissive.set(selected ? '#0f1d3a' : '#000000');
   }, [surfaces, selected]);
-  useEffect(() => () => {
-    disposeLookSoon(look);
-    if (placeholder) geometry.dispose();
+  useEffect(() => {
+    keepLook(look);
+    return () => {
+      disposeLookSoon(look);
+      if (placeholder) geometry.dispose();
+    };
   }, [look, geometry, placeholder]);
 
   const onClick = (event: ThreeEvent<MouseEvent>) => {
