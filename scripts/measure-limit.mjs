@@ -7,7 +7,7 @@
 // connected to its first frame drawn. And first, `initial JS`: the scripts the app's page loads
 // before it is ready (issue 25). `node scripts/measure-limit.mjs load`, `… limit`, `… export` or
 // `… player` (after `npm run build`) runs one part only.
-import { mkdtemp, stat, writeFile } from 'node:fs/promises';
+import { mkdtemp, rm, stat, writeFile } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { withBuiltApp } from './built-app.mjs';
@@ -106,10 +106,12 @@ async function measure(page) {
   await page.getByRole('button', { name: 'Open…' }).click();
   // From a file on disk, as a person picks one: given as a buffer, Playwright decodes it inside the
   // page, a 200 ms task of its own that is no part of opening.
-  const file = join(await mkdtemp(join(tmpdir(), 'sway-limit-')), 'limit.json');
+  const folder = await mkdtemp(join(tmpdir(), 'sway-limit-'));
+  const file = join(folder, 'limit.json');
   await writeFile(file, text);
   await (await chooser).setFiles(file);
   await sceneName('At the limit');
+  await rm(folder, { recursive: true }); // read by now (the browser reads a chosen file when the page asks)
   await report('open 16,000 clips (scene name shown)', started, await now());
 
   const readout = () => page.evaluate(() => document.querySelector('.time-readout')?.textContent);

@@ -11,11 +11,12 @@ import type { ImportedModel } from '../../io/model-import';
 import { useUi } from '../../store/ui-store';
 import { loadCustomModel } from '../../render/custom-models';
 import { placeholderGeometry } from '../../render/models';
-import { customLook, disposeLookSoon, keepLook } from '../../render/object-look';
+import { customLook } from '../../render/object-look';
 import { LatticeCage } from './LatticeCage';
 import { TrailMesh } from './TrailMesh';
 import type { MeshRegistry } from '../../render/mesh-registry';
 import { gizmoEngaged } from './TransformGizmo';
+import { useLookLifetime } from './useLookLifetime';
 
 const CLICK_SLOP_PX = 4;
 
@@ -49,13 +50,10 @@ export function CustomModelMesh({ object, selected, registry }: Props) {
   useEffect(() => {
     for (const surface of surfaces) surface.emissive.set(selected ? '#0f1d3a' : '#000000');
   }, [surfaces, selected]);
-  useEffect(() => {
-    keepLook(look);
-    return () => {
-      disposeLookSoon(look);
-      if (placeholder) geometry.dispose();
-    };
-  }, [look, geometry, placeholder]);
+  useLookLifetime(look);
+  useEffect(() => () => {
+    if (placeholder) geometry.dispose();
+  }, [geometry, placeholder]);
 
   const onClick = (event: ThreeEvent<MouseEvent>) => {
     if (event.delta > CLICK_SLOP_PX || gizmoEngaged()) return;

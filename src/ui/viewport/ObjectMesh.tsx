@@ -4,11 +4,12 @@ import { modelBox } from '../../engine/compile';
 import type { SceneObject } from '../../engine/schema';
 import { useUi } from '../../store/ui-store';
 import { bundledGeometry } from '../../render/built-models';
-import { bundledLook, disposeLookSoon, keepLook } from '../../render/object-look';
+import { bundledLook } from '../../render/object-look';
 import { LatticeCage } from './LatticeCage';
 import { TrailMesh } from './TrailMesh';
 import type { MeshRegistry } from '../../render/mesh-registry';
 import { gizmoEngaged } from './TransformGizmo';
+import { useLookLifetime } from './useLookLifetime';
 
 const CLICK_SLOP_PX = 4;
 
@@ -32,10 +33,7 @@ export function ObjectMesh({ object, selected, registry }: Props) {
   useEffect(() => {
     surface.emissive.set(selected ? '#0f1d3a' : '#000000');
   }, [surface, selected]);
-  useEffect(() => {
-    keepLook(look);
-    return () => disposeLookSoon(look);
-  }, [look]);
+  useLookLifetime(look);
 
   const onClick = (event: ThreeEvent<MouseEvent>) => {
     if (event.delta > CLICK_SLOP_PX || gizmoEngaged()) return; // an orbit drag, not a click
