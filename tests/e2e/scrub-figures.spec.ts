@@ -1,6 +1,6 @@
 import { expect, test } from '@playwright/test';
 import { laneGeometry, openApp } from './canvas';
-import { commitCount, frameAfterPointer, installFigureProbes, rendersSince } from './figure-probes';
+import { commitCount, frameAfterPointer, installFigureProbes, renderPlacesSince, rendersSince } from './figure-probes';
 
 // The figures of the timeline issue: over 60 scrub steps on the demo, the time from the pointer
 // event to the frame being drawn, and how many React components rendered per step. Frames are
@@ -9,6 +9,10 @@ import { commitCount, frameAfterPointer, installFigureProbes, rendersSince } fro
 test('scrubbing draws the next frame promptly and renders no React component', async ({ page }) => {
   await installFigureProbes(page);
   await openApp(page);
+  // The contact sweep runs in a worker after the app opens; its markers (four on each of the ball's
+  // and the floor's rows) render when it lands. Scrub once the page is quiet, so the count below is
+  // of renders the scrub causes.
+  await expect(page.locator('.contact-marker:not(.stale)')).toHaveCount(8);
   const { left, zoom } = await laneGeometry(page);
   const ruler = (await page.getByRole('slider', { name: 'Time' }).boundingBox())!;
   const y = ruler.y + ruler.height / 2;
@@ -18,13 +22,16 @@ test('scrubbing draws the next frame promptly and renders no React component', a
   const latencies: number[] = [];
   const draws: number[] = [];
   const rendersPerStep: number[] = [];
+  const renderedPlaces = new Set<string>();
   for (let step = 0; step < 60; step++) {
     const commitsBefore = await commitCount(page);
     await page.mouse.move(left + (0.1 + (step * 3.5) / 60) * zoom, y);
     const [latency, draw] = await frameAfterPointer(page);
     latencies.push(latency);
     draws.push(draw);
-    rendersPerStep.push(await rendersSince(page, commitsBefore));
+    const renders = await rendersSince(page, commitsBefore);
+    rendersPerStep.push(renders);
+    if (renders > 0) for (const place of await renderPlacesSince(page, commitsBefore)) renderedPlaces.add(`step ${step}: ${place}`);
   }
   await page.mouse.up();
 
@@ -40,7 +47,7 @@ test('scrubbing draws the next frame promptly and renders no React component', a
   test.info().annotations.push({ type: 'figures', description: summary });
   await expect(page.getByRole('status', { name: 'Current time' })).toContainText('3.5');
   // The playhead, ruler and readout follow by subscription; the track list must not re-render.
-  expect(rendered[59]).toBe(0);
+  expect(rendered[59], `components rendered while scrubbing: ${[...renderedPlaces].join('; ')}`).toBe(0);
 
   // The counter does see renders: selecting a clip re-renders the clip, its lane and the inspector.
   const commitsBefore = await commitCount(page);
