@@ -8,6 +8,18 @@ const PORT = Number(process.env.SWAY_E2E_PORT ?? 4319);
 // Which build to serve (two people testing at once can build to separate folders).
 const DIST = process.env.SWAY_DIST ?? 'dist';
 // The exports and the player read offscreen renders, not the viewport's timing: they share too.
+// Chromium's headless mode opens a window per browser context, and with it preloads the address
+// bar's popup (a WebUI page in a renderer of its own): about a second of CPU per test, on two
+// cores, spent beside the app. The three features below stop it. Chromium reads only the last
+// --disable-features switch, so this one repeats the features Playwright disables itself
+// (playwright-core's chromiumSwitches.ts, at the version package-lock.json pins).
+const PLAYWRIGHT_DISABLED_FEATURES = [
+  'AvoidUnnecessaryBeforeUnloadCheckSync', 'DestroyProfileOnBrowserClose', 'HttpsUpgrades', 'HttpsFirstBalancedModeAutoEnable',
+  'LensOverlay', 'MediaRouter', 'PaintHolding', 'SuppressFullscreenFromUnfocusedView', 'ThirdPartyStoragePartitioning',
+  'AvoidCorsURLLoaderRestartOnRedirect', 'TcpPortRandomizationWin', 'OptimizationHints', 'NetworkTimeServiceQuerying',
+  'AimEnabled', 'PreconnectToSearch', 'msForceBrowserSignIn', 'msEdgeUpdateLaunchServicesPreferredVersion',
+];
+const DISABLED_FEATURES = [...PLAYWRIGHT_DISABLED_FEATURES, 'PreloadTopChromeWebUI', 'WebUIOmniboxPopup', 'WebUIOmniboxAimPopup'];
 const PAGE_SPECS = ['keep-work.spec.ts', 'model-edges.spec.ts', 'panel-boundary.spec.ts', 'layout.spec.ts', 'keyboard.spec.ts', 'accessibility.spec.ts', 'export.spec.ts', 'player.spec.ts'];
 
 export default defineConfig({
@@ -39,6 +51,7 @@ export default defineConfig({
         '--disable-quic',
         '--no-sandbox',
         '--disable-gpu-compositing',
+        `--disable-features=${DISABLED_FEATURES.join(',')}`,
       ],
     },
   },
