@@ -7,7 +7,6 @@ import { defineConfig } from '@playwright/test';
 const PORT = Number(process.env.SWAY_E2E_PORT ?? 4319);
 // Which build to serve (two people testing at once can build to separate folders).
 const DIST = process.env.SWAY_DIST ?? 'dist';
-// The exports and the player read offscreen renders, not the viewport's timing: they share too.
 // Chromium's headless mode opens a window per browser context, and with it preloads the address
 // bar's popup (a WebUI page in a renderer of its own): about a second of CPU per test, on two
 // cores, spent beside the app. The three features below stop it. Chromium reads only the last
@@ -20,19 +19,25 @@ const PLAYWRIGHT_DISABLED_FEATURES = [
   'AimEnabled', 'PreconnectToSearch', 'msForceBrowserSignIn', 'msEdgeUpdateLaunchServicesPreferredVersion',
 ];
 const DISABLED_FEATURES = [...PLAYWRIGHT_DISABLED_FEATURES, 'PreloadTopChromeWebUI', 'WebUIOmniboxPopup', 'WebUIOmniboxAimPopup'];
+// Specs whose tests are spread over both workers, each test on its own (the rest go a file per
+// worker, in order).
 const PAGE_SPECS = ['keep-work.spec.ts', 'model-edges.spec.ts', 'panel-boundary.spec.ts', 'layout.spec.ts', 'keyboard.spec.ts', 'accessibility.spec.ts', 'export.spec.ts', 'player.spec.ts'];
+
+// The specs that measure answer times (a frame after a pointer event, Play within a second): they
+// run last, alone on one worker, so nothing else competes for the two cores while they measure.
+const TIMING_SPECS = ['open-file.spec.ts', 'scrub-figures.spec.ts', 'curve-drag-figures.spec.ts'];
 
 export default defineConfig({
   testDir: 'tests/e2e',
   timeout: 60_000,
   expect: { timeout: 10_000 },
-  // Two workers for the specs that read no canvas (storage, the harness pages, refused files),
-  // then the specs that measure drawn pixels or answer times, alone on one worker: on a two-core
-  // machine SwiftShader's frames are too slow to share.
+  // Two workers, one per core: the suite is bound by CPU (SwiftShader draws every frame on it),
+  // so more would only slow each test down.
   workers: 2,
   projects: [
     { name: 'pages', testMatch: PAGE_SPECS, fullyParallel: true },
-    { name: 'canvas', testIgnore: PAGE_SPECS, workers: 1, dependencies: ['pages'] },
+    { name: 'canvas', testIgnore: [...PAGE_SPECS, ...TIMING_SPECS] },
+    { name: 'timing', testMatch: TIMING_SPECS, workers: 1, dependencies: ['pages', 'canvas'] },
   ],
   retries: 0,
   reporter: process.env.CI ? [['list']] : [['list']],

@@ -3,17 +3,26 @@ import { installPixelHelpers, openApp, openFile, setTime, nextFrames } from './c
 import demo from '../../src/io/demo-scene.json' with { type: 'json' };
 import { zlibSync } from 'fflate';
 
-/** The canvas as RGBA bytes (the renderer keeps its drawing buffer). */
-async function canvasPixels(page: Page): Promise<{ width: number; height: number; data: number[] }> {
+/**
+ * The canvas as RGBA bytes (the renderer keeps its drawing buffer), sent out of the page as
+ * base64: as an array of numbers, two megabytes of pixels took seconds to cross.
+ */
+async function canvasPixels(page: Page): Promise<{ width: number; height: number; data: Buffer }> {
   await installPixelHelpers(page);
-  return page.evaluate(() => {
+  const { width, height, base64 } = await page.evaluate(async () => {
     const { width, height, data } = window.__swayPixels!.viewport();
-    return { width, height, data: Array.from(data) };
+    const url = await new Promise<string>((resolve) => {
+      const reader = new FileReader();
+      reader.onload = () => resolve(reader.result as string);
+      reader.readAsDataURL(new Blob([data]));
+    });
+    return { width, height, base64: url.slice(url.indexOf(',') + 1) };
   });
+  return { width, height, data: Buffer.from(base64, 'base64') };
 }
 
 /** Share of pixels differing by more than a few levels in any channel. */
-function differingShare(a: { data: number[] }, b: { data: number[] }): number {
+function differingShare(a: { data: Buffer }, b: { data: Buffer }): number {
   let differing = 0;
   for (let i = 0; i < a.data.length; i += 4) {
     if (Math.abs(a.data[i]! - b.data[i]!) > 6 || Math.abs(a.data[i + 1]! - b.data[i + 1]!) > 6 || Math.abs(a.data[i + 2]! - b.data[i + 2]!) > 6) differing++;
