@@ -14,7 +14,7 @@ async function canvasPixels(page: Page): Promise<{ width: number; height: number
     const url = await new Promise<string>((resolve) => {
       const reader = new FileReader();
       reader.onload = () => resolve(reader.result as string);
-      reader.readAsDataURL(new Blob([data]));
+      reader.readAsDataURL(new Blob([data as Uint8ClampedArray<ArrayBuffer>]));
     });
     return { width, height, base64: url.slice(url.indexOf(',') + 1) };
   });
