@@ -3,6 +3,7 @@
 import { AnimationClip, AnimationMixer, NumberKeyframeTrack, Object3D, QuaternionKeyframeTrack, VectorKeyframeTrack } from 'three';
 import { evaluate } from '../src/engine/evaluate';
 import { compileScene } from '../src/engine/compile';
+import { moveClips } from '../src/store/edits';
 import { deformPositions, LATTICE_FLOATS, type LatticeBox } from '../src/engine/ffd';
 import { bakePath } from '../src/engine/path';
 import type { SceneDoc } from '../src/engine/schema';
@@ -235,6 +236,12 @@ const limitResult = parseScene(atLimit);
 if (!limitResult.ok) throw new Error(limitResult.errors.join('\n'));
 const limitDoc = limitResult.doc;
 report('compile at the clip limit', measure([() => compileScene(limitDoc)], 1, 5, 1)[0]!);
+// An edit at the limit: one clip moved; the document compiles from the one before it, and the
+// seven tracks it kept reuse their clips.
+const limitMoved = moveClips(limitDoc, ['c3-1000'], 0.05);
+if (limitMoved === limitDoc) throw new Error('the clip did not move');
+const limitCompiled = compileScene(limitDoc);
+report('compile at the clip limit after one clip moved', measure([() => compileScene(limitMoved, limitCompiled.memos)], 1, 9, 1)[0]!);
 
 // A ball bouncing 2,000 times: a motion path clip per hop and a squash at each landing, which
 // pauses the hop it overlaps (issue 20: compile was motion clips × squash clips); the same with

@@ -1,7 +1,8 @@
 // Turns a SceneDoc into flat, pre-resolved data for per-frame evaluation: clusters resolved,
 // each clip's Animation curve built by its Effect (phase 0), each clip prepared by its Action (once
 // per target object, when it first acts), tracks ordered by phase, and one reusable frame per object.
-// Compiled once per document object (documents are immutable; an edit makes a new one).
+// Compiled once per document object (documents are immutable; an edit makes a new one, and keeps
+// the tracks it does not touch: those reuse what they compiled to, see TrackMemo).
 import { Euler, Quaternion, Vector3 } from 'three';
 import { runningCluster, type ResolvedCluster } from './cluster';
 import { packCurve, type PackedCurve } from './curve';
@@ -14,7 +15,7 @@ import type { Pose } from './pose';
 import { actionModule, actionParamsOf, effectModule, STYLIZATIONS } from './registry';
 import { PHASE_ORDER, type ActionModule, type CurveSite, type ObjectFrame } from './registry/types';
 import { packTimings, type ClipTiming, type PackedTimings, type ScheduleCursor } from './schedule';
-import type { CurvePoint, MotionPath, SceneDoc, Track } from './schema';
+import type { Clip, CurvePoint, MotionPath, SceneDoc, Track } from './schema';
 
 export type { Pose } from './pose';
 
@@ -47,7 +48,25 @@ export interface CompiledObject {
   baseScale: Vector3;
 }
 
+/**
+ * What one track compiled to, kept for the next compile: an edit makes a new document but keeps
+ * the tracks it does not touch, so their clusters, curves and clips are reused while everything
+ * else they read (the graphs, paths, objects and groups) is the same too.
+ */
+export interface TrackMemo {
+  inputs: Pick<SceneDoc, 'graphs' | 'paths' | 'objects' | 'groups'>;
+  cluster: ResolvedCluster;
+  targets: Int32Array;
+  /** The clips in time order with their curves by the track's own Effect (before other tracks' rewrites). */
+  sites: { clip: Clip; points: CurvePoint[] }[];
+  /** The compiled clips, each made from the curve in `compiledFrom` at the same place (after the rewrites). */
+  clips: CompiledClip[];
+  compiledFrom: CurvePoint[][];
+}
+
 export interface CompiledScene {
+  /** Each track's compile, for the next document's (compileScene's `previous`). */
+  memos: WeakMap<Track, TrackMemo>;
   /** Each clip's Animation curve after phase 0 (Effects' rules and rewrites), by clip id. */
   curves: Map<string, readonly CurvePoint[]>;
   objects: CompiledObject[];
@@ -88,7 +107,16 @@ export function bakedPathOf(path: MotionPath): BakedPath {
   return baked;
 }
 
-export function compileScene(doc: SceneDoc): CompiledScene {
+/** Whether a track's memo was made against the same graphs, paths, objects and groups as `doc` has. */
+const sameInputs = (memo: TrackMemo, doc: SceneDoc) =>
+  memo.inputs.graphs === doc.graphs && memo.inputs.paths === doc.paths && memo.inputs.objects === doc.objects && memo.inputs.groups === doc.groups;
+
+/**
+ * Compiles `doc`; with `previous` (the memos of the document it was edited from), the tracks it
+ * kept reuse what they compiled to there.
+ */
+export function compileScene(doc: SceneDoc, previous?: WeakMap<Track, TrackMemo>): CompiledScene {
+  const memos = new WeakMap<Track, TrackMemo>();
   const objectIndex = new Map(doc.objects.map((o, i) => [o.id, i]));
   const groups = new Map(doc.groups.map((g) => [g.id, g.members]));
   const paths = new Map(doc.paths.map((p) => [p.id, p]));
@@ -107,9 +135,17 @@ export function compileScene(doc: SceneDoc): CompiledScene {
 
   // Phase 0: each clip's curve by its Effect's rule (a Custom Effect node uses the curve as drawn,
   // §5.3), then the Effects that rewrite other tracks' curves (squash pauses, §5.2).
-  const live: { track: Track; cluster: ResolvedCluster; targets: Int32Array; sites: CurveSite[] }[] = [];
+  const live: { track: Track; cluster: ResolvedCluster; targets: Int32Array; sites: CurveSite[]; memo: TrackMemo }[] = [];
+  const inputs = { graphs: doc.graphs, paths: doc.paths, objects: doc.objects, groups: doc.groups };
   for (const track of doc.tracks) {
     if (track.muted || track.clips.length === 0) continue;
+    const kept = previous?.get(track);
+    if (kept && sameInputs(kept, doc)) {
+      memos.set(track, kept);
+      const { cluster, targets } = kept;
+      live.push({ track, cluster, targets, sites: kept.sites.map(({ clip, points }) => ({ track, action: cluster.action, clip, points })), memo: kept });
+      continue;
+    }
     const memberIds = track.target.kind === 'object' ? [track.target.id] : (groups.get(track.target.id) ?? []);
     const targets = Int32Array.from(memberIds.map((id) => objectIndex.get(id) ?? -1).filter((i) => i >= 0));
     if (targets.length === 0) continue;
@@ -124,7 +160,9 @@ export function compileScene(doc: SceneDoc): CompiledScene {
       clip,
       points: sortedPoints(cluster.custom ? cluster.curve : effect.curve({ points: cluster.curve, clip, siblings, index, pathOf })),
     }));
-    live.push({ track, cluster, targets, sites });
+    const memo: TrackMemo = { inputs, cluster, targets, sites: sites.map(({ clip, points }) => ({ clip, points })), clips: [], compiledFrom: [] };
+    memos.set(track, memo);
+    live.push({ track, cluster, targets, sites, memo });
   }
   const allSites = live.flatMap((l) => l.sites);
   for (const stylization of STYLIZATIONS) {
@@ -134,19 +172,26 @@ export function compileScene(doc: SceneDoc): CompiledScene {
     if (mine.length) effect.rewriteCurves(mine, allSites);
   }
 
-  const tracks: CompiledTrack[] = live.map(({ track, cluster, targets, sites }) => {
+  const tracks: CompiledTrack[] = live.map(({ track, cluster, targets, sites, memo }) => {
     const action = actionModule(cluster.action);
-    const groupOffsets = track.target.kind === 'group' ? offsetsFromCentre(Array.from(targets, (o) => objects[o]!.basePosition)) : null;
-    const clips = sites.map(({ clip, points }): CompiledClip => ({
-      start: clip.start,
-      duration: clip.duration,
-      reverse: clip.direction === 'reverse',
-      curve: packCurve(points),
-      prepare: () => {
-        const params = actionParamsOf(track.stylization, cluster.action, clip.params);
-        return Array.from(targets, (o, n) => action.prepare(params, { box: objects[o]!.box, rotation: objects[o]!.baseQuaternion, groupOffset: groupOffsets?.[n] ?? null, path }));
-      },
-    }));
+    let groupOffsets: Vector3[] | null | undefined;
+    const clips = sites.map(({ clip, points }, n): CompiledClip => {
+      // A kept clip whose curve the rewrites left as it was is the same compiled clip.
+      if (memo.compiledFrom[n] === points) return memo.clips[n]!;
+      groupOffsets ??= track.target.kind === 'group' ? offsetsFromCentre(Array.from(targets, (o) => objects[o]!.basePosition)) : null;
+      const offsets = groupOffsets;
+      memo.compiledFrom[n] = points;
+      return (memo.clips[n] = {
+        start: clip.start,
+        duration: clip.duration,
+        reverse: clip.direction === 'reverse',
+        curve: packCurve(points),
+        prepare: () => {
+          const params = actionParamsOf(track.stylization, cluster.action, clip.params);
+          return Array.from(targets, (o, t) => action.prepare(params, { box: objects[o]!.box, rotation: objects[o]!.baseQuaternion, groupOffset: offsets?.[t] ?? null, path }));
+        },
+      });
+    });
     return { action, targets, clips, first: 0, count: clips.length, index: 0, preparedBase: 0, targetStart: 0, targetCount: targets.length };
   });
   // A stable sort: within a phase, document order (Rotate clips compose in track order).
@@ -176,7 +221,7 @@ export function compileScene(doc: SceneDoc): CompiledScene {
     lattice: new LatticeAccumulator(object.box, latticeTracks[o]!),
   }));
   const curves = new Map(allSites.map((site) => [site.clip.id, site.points]));
-  return { curves, objects, tracks, ...packed, frames, poses };
+  return { memos, curves, objects, tracks, ...packed, frames, poses };
 }
 
 /** The scene's clips laid out in evaluation order (CompiledScene.timings …); sets each track's first clip and slot. */
