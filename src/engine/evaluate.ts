@@ -14,14 +14,14 @@ import { effectModule } from './registry';
 import type { Clip, CurvePoint, SceneDoc, Track } from './schema';
 
 const compiled = new WeakMap<SceneDoc, CompiledScene>();
-/** The scene compiled last: the next document is most often an edit of it, and reuses its tracks. */
+/** The scene asked for last (after an undo, the older one): the next document is most often an edit of it, and reuses its tracks. */
 let lastCompiled: CompiledScene | null = null;
 const sample: TrackSample = { progress: 0.5, progressRate: 0.5, clip: 0, local: 0.5, localRate: 0.5, start: 0.5, end: 0.5, curve: new Float64Array(8) };
 
 export function compiledSceneOf(doc: SceneDoc): CompiledScene {
   let scene = compiled.get(doc);
-  if (!scene) compiled.set(doc, (lastCompiled = scene = compileScene(doc, lastCompiled?.memos)));
-  return scene;
+  if (!scene) compiled.set(doc, (scene = compileScene(doc, lastCompiled?.memos)));
+  return (lastCompiled = scene);
 }
 
 /**
