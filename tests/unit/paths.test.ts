@@ -4,7 +4,8 @@
 import { describe, expect, it } from 'vitest';
 import { CatmullRomCurve3, Quaternion, Vector3 } from 'three';
 import { evaluate } from '../../src/engine/evaluate';
-import { bakePath, pathFrame, samplePath, type BakedPath } from '../../src/engine/path';
+import { bakePath, type BakedPath } from '../../src/engine/path';
+import { pathFrame, samplePath } from '../../src/engine/path-sampling';
 import { defaultShape, shapePoints, shapeSchema, type PathShape } from '../../src/engine/path-shapes';
 import type { MotionPath, Vec3 } from '../../src/engine/schema';
 import { compactScene } from '../../src/io/compact';

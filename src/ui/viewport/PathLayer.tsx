@@ -10,7 +10,7 @@ import { useEffect, useMemo } from 'react';
 import { BufferAttribute, BufferGeometry, Line, LineBasicMaterial, Points, PointsMaterial, Vector3, type Camera } from 'three';
 import { bakedPathOf } from '../../engine/compile';
 import { compiledSceneOf } from '../../engine/evaluate';
-import { nearestSegment, samplePathAt } from '../../engine/path';
+import { nearestSegment, samplePathAt } from '../../engine/path-sampling';
 import type { MotionPath, SceneDoc, Vec3 } from '../../engine/schema';
 import { findClip } from '../../store/edits';
 import { deleteVertex, insertVertex, isCorner, moveVertex, pathsOfObject, setVertexCorner, translatePath } from '../../store/path-edits';

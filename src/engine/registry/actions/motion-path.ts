@@ -6,7 +6,8 @@
 // frame, keeping the roll the object had at rest. It also records the motion context (position, velocity, tangent, progress) for later phases.
 import { Matrix4, Quaternion, Vector3 } from 'three';
 import { z } from 'zod/mini';
-import { referenceNormal, samplePathAndFrameAt, samplePathAt, type BakedPath } from '../../path';
+import { referenceNormal, type BakedPath } from '../../path';
+import { samplePathAndFrameAt, samplePathAt } from '../../path-sampling';
 import { AXES, id, vec3 } from '../../schema-parts';
 import { axisVector } from '../geometry';
 import { AXIS_OPTIONS } from '../options';
