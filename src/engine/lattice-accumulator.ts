@@ -195,7 +195,9 @@ export class LatticeAccumulator {
     this.measureSum(count, families);
     if (!guard.sound()) {
       // Not sound by the guard's own bounds: widened to what each writer alone makes, then, if
-      // the sum is still outside them, turned back.
+      // the sum is still outside them, turned back. (Measuring each writer alone overwrites the
+      // sum's measure, which is kept rather than made again.)
+      guard.save();
       for (let n = 0; n < count; n++) {
         const writer = writers[n]!, axis = writer.layerAxis;
         if (axis >= 0) {
@@ -208,7 +210,7 @@ export class LatticeAccumulator {
         }
         guard.widen();
       }
-      this.measureSum(count, families);
+      guard.restore();
       if (!guard.sound()) {
         this.turnBack(count);
         return;

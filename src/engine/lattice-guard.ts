@@ -72,6 +72,23 @@ export class LatticeGuard {
     this.inverseSize = Float64Array.of(1 / boxSize(box, 0), 1 / boxSize(box, 1), 1 / boxSize(box, 2));
   }
 
+  /** What `save` kept: the determinants and then the volume. */
+  private readonly saved = new Float64Array(SAMPLES + 1);
+
+  /** Keeps the last `measure…` call's determinants and volume, for `restore`. */
+  save(): void {
+    const dets = this.dets, saved = this.saved;
+    for (let p = 0; p < SAMPLES; p++) saved[p] = dets[p]!;
+    saved[SAMPLES] = this.volume[0]!;
+  }
+
+  /** Puts back what `save` kept, as if that measure were made again. */
+  restore(): void {
+    const dets = this.dets, saved = this.saved;
+    for (let p = 0; p < SAMPLES; p++) dets[p] = saved[p]!;
+    this.volume[0] = saved[SAMPLES]!;
+  }
+
   /** Sets the floors and the band back to DET_FLOOR and VOLUME_BAND. */
   reset(): void {
     // By hand: TypedArray.fill is a runtime call, dear at this rate.

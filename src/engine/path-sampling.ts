@@ -67,6 +67,45 @@ export function samplePathAt(path: BakedPath, at: Readonly<PathProgress>, positi
   if (tangent) normalizeInPlace(lerpAt(path.tangents, j, tangent));
 }
 
+/**
+ * Positions at signed distances `offsets` (scene units) along the path from progress `at`, to `out`
+ * (xyz each): round a closed path, and past an open one's end along the end's tangent. What the
+ * arc reads about its object each frame (registry/actions/arc-writer.ts), in one call.
+ */
+export function samplePathOffsets(path: BakedPath, at: Readonly<PathProgress>, offsets: Float64Array, out: Float64Array): void {
+  for (let i = 0, o = 0; i < offsets.length; i++, o += 3) {
+    let u = at.progress + offsets[i]! / path.length;
+    if (path.closed) u -= Math.floor(u);
+    const on = u < 0 ? 0 : u > 1 ? 1 : u;
+    if (path.count < 2) {
+      out[o] = path.points[0]!;
+      out[o + 1] = path.points[1]!;
+      out[o + 2] = path.points[2]!;
+      if (on === u) continue;
+      scratch.fromArray(path.tangents, 0);
+    } else {
+      scratchProgress.progress = on;
+      const j = locate(path, scratchProgress);
+      lerpInto(path.points, j, out, o);
+      if (on === u) continue;
+      normalizeInPlace(lerpAt(path.tangents, j, scratch));
+    }
+    const beyond = (u - on) * path.length;
+    out[o] = out[o]! + scratch.x * beyond;
+    out[o + 1] = out[o + 1]! + scratch.y * beyond;
+    out[o + 2] = out[o + 2]! + scratch.z * beyond;
+  }
+}
+
+/** lerpAt into `out` at `offset` (xyz). */
+function lerpInto(array: Float32Array, j: number, out: Float64Array, offset: number): void {
+  const f = located[0]!;
+  const a = 3 * j, b = a + 3;
+  out[offset] = array[a]! + (array[b]! - array[a]!) * f;
+  out[offset + 1] = array[a + 1]! + (array[b + 1]! - array[a + 1]!) * f;
+  out[offset + 2] = array[a + 2]! + (array[b + 2]! - array[a + 2]!) * f;
+}
+
 /** The path's rotation-minimising frame at progress u as a rotation taking +X to the tangent and +Y to the frame's normal. */
 export function pathFrame(path: BakedPath, u: number, out: Quaternion): Quaternion {
   scratchProgress.progress = u;

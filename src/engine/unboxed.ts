@@ -55,3 +55,14 @@ export function setNormalized(out: Quaternion, q: Float64Array): Quaternion {
   // Through an array: three's `set` takes doubles as arguments.
   return out.fromArray(q);
 }
+
+/** Turns the vector at `v[offset …]` (xyz) by the unit quaternion `q`, in place (three's applyQuaternion, on an array). */
+export function rotateInPlace(q: Quaternion, v: Float64Array, offset: number): void {
+  const x = v[offset]!, y = v[offset + 1]!, z = v[offset + 2]!;
+  const qx = q.x, qy = q.y, qz = q.z, qw = q.w;
+  // t = 2 q × v; v + w t + q × t
+  const tx = 2 * (qy * z - qz * y), ty = 2 * (qz * x - qx * z), tz = 2 * (qx * y - qy * x);
+  v[offset] = x + qw * tx + qy * tz - qz * ty;
+  v[offset + 1] = y + qw * ty + qz * tx - qx * tz;
+  v[offset + 2] = z + qw * tz + qx * ty - qy * tx;
+}

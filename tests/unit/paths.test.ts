@@ -5,7 +5,7 @@ import { describe, expect, it } from 'vitest';
 import { CatmullRomCurve3, Quaternion, Vector3 } from 'three';
 import { evaluate } from '../../src/engine/evaluate';
 import { bakePath, type BakedPath } from '../../src/engine/path';
-import { pathFrame, samplePath } from '../../src/engine/path-sampling';
+import { pathFrame, samplePath, samplePathOffsets } from '../../src/engine/path-sampling';
 import { defaultShape, shapePoints, shapeSchema, type PathShape } from '../../src/engine/path-shapes';
 import type { MotionPath, Vec3 } from '../../src/engine/schema';
 import { compactScene } from '../../src/io/compact';
@@ -229,6 +229,29 @@ describe('baking a path', () => {
         samplePath(baked, u, position);
         expect(position.distanceTo(expected)).toBeLessThan(1e-6);
       }
+    }
+  });
+
+  it('points at distances from a place are the samples there: round a closed path, along the end tangent past an open one (seed 8)', () => {
+    const random = mulberry32(8);
+    for (let trial = 0; trial < 20; trial++) {
+      const closed = trial % 2 === 1;
+      const points = Array.from({ length: 3 + Math.floor(random() * 6) }, (): Vec3 => [uniform(random, -3, 3), uniform(random, -3, 3), uniform(random, -3, 3)]);
+      const baked = bakePath(path(points, [0, 0.5, 1][trial % 3]!, closed));
+      const at = { progress: random() };
+      // Up to a fifth of the path's length either way, so some reach past an open path's ends.
+      const offsets = Float64Array.from({ length: 9 }, () => uniform(random, -0.2, 0.2) * baked.length);
+      const out = new Float64Array(27);
+      samplePathOffsets(baked, at, offsets, out);
+      offsets.forEach((offset, i) => {
+        let u = at.progress + offset / baked.length;
+        if (closed) u -= Math.floor(u);
+        const on = Math.min(1, Math.max(0, u));
+        const expected = new Vector3(), tangent = new Vector3();
+        samplePath(baked, on, expected, tangent);
+        expected.addScaledVector(tangent, (u - on) * baked.length);
+        expect(new Vector3().fromArray(out, 3 * i).distanceTo(expected), `trial ${trial}, offset ${i}`).toBeLessThan(1e-9);
+      });
     }
   });
 

@@ -28,8 +28,8 @@ import { Quaternion, Vector3 } from 'three';
 import { boxSize, restCoordinate, type LatticeBox } from '../../ffd';
 import type { LatticeWriter } from '../../lattice-accumulator';
 import { LAYER_MAPS, writeLayerMaps } from '../../lattice-guard';
-import { samplePathAt } from '../../path-sampling';
-import { quaternionFromUnitVectors } from '../../unboxed';
+import { samplePathOffsets } from '../../path-sampling';
+import { quaternionFromUnitVectors, rotateInPlace } from '../../unboxed';
 import type { AXES } from '../../schema-parts';
 import { axisVector } from '../geometry';
 import type { ObjectFrame } from '../types';
@@ -53,24 +53,25 @@ const HAIRPIN = Math.PI / 4;
 const MAX_SHORTENING = 0.1;
 
 const world = new Quaternion();
-const inverse = new Quaternion();
-/** The turn taking the path's tangent at the object to the object's Align Axis. */
+/** The turn taking the path's heading at the object to the object's Align Axis. */
 const transfer = new Quaternion();
-const transferInverse = new Quaternion();
-/** R⁻¹ F and F⁻¹ R (R the object's world rotation, F the transfer): a slice's turn T in the object frame is R⁻¹ F T F⁻¹ R. */
-const before = new Quaternion();
-const after = new Quaternion();
-const turn = new Quaternion();
+/**
+ * R⁻¹ F (R the object's world rotation, F the transfer): a slice's turn T in the object frame is
+ * R⁻¹ F T F⁻¹ R, T's angle about R⁻¹ F's image of T's axis, and its place R⁻¹ F's image of its place.
+ */
+const toObject = new Quaternion();
 const chordTurn = new Quaternion();
 const heading = new Vector3(), axisWorld = new Vector3();
-const points = STEPS.map(() => new Vector3());
-const headings = [0, 1, 2, 3].map(() => new Vector3());
 const chord = new Vector3(), restDirection = new Vector3();
-const turns = [0, 1, 2, 3].map(() => new Vector3());
-const shift = new Vector3();
-const anchor = { progress: 0.5 };
+/** STEPS in scene units this frame, and the nine path points there (xyz each). */
+const offsets = new Float64Array(STEPS.length);
+const points = new Float64Array(3 * STEPS.length);
+/** Unit headings: the slices' four (0–3, from their chords), then the object's (4). */
+const headings = new Float64Array(15);
+/** Each slice's turn from the object's heading as a rotation vector (axis × angle, world). */
+const turns = new Float64Array(12);
 /** The floats per slice in ArcWriter's layout. */
-const SLICE = 18;
+const SLICE = 20;
 /** The fraction f of the path's bending being laid, [0] (a double in a module `let` is boxed). */
 const fraction = new Float64Array(1);
 /** addTo's layer maps. */
@@ -99,16 +100,16 @@ export class ArcWriter implements LatticeWriter {
   /** The Align Axis: each slice across it moves as one piece (LatticeWriter.layerAxis). */
   readonly layerAxis: number;
   /**
-   * This frame's layout, from `bend`, to lay the slices at any fraction: the object's scale, R⁻¹ F
-   * and F⁻¹ R (R its world rotation, F the transfer: a slice's turn T is R⁻¹ F T F⁻¹ R in the
-   * object frame), the limit on the fraction, the fraction laid last and whether it goes
-   * backwards; per slice (path order, SLICE floats) the turn from the object's heading to the
-   * slice's (a quaternion, then its unit axis and half its angle), the slice's rest direction and
-   * the unit chord to its anchor and the angle between them, the chord's length, the rest
-   * distance and the sine of that angle.
+   * This frame's layout, from `bend`, to lay the slices at any fraction, in the object frame: the
+   * object's scale, R⁻¹ F (toObject, for the half-turn case), the limit on the fraction, the
+   * fraction laid last and whether it goes backwards; per slice (path order, SLICE floats) the
+   * unit axis of its turn from the object's heading (0–2, object frame) and half that turn's angle
+   * (3); its rest direction and the unit chord to its anchor in the world (4–6, 7–9, for the
+   * half-turn case), the angle between them and its sine (10, 11), the chord's length (12) and
+   * the rest distance (13); and that rest direction and chord in the object frame (14–16, 17–19).
    */
   private readonly scale = new Float64Array(3);
-  private readonly rotations = new Float64Array(8);
+  private readonly rotation = new Float64Array(4);
   private readonly limit = new Float64Array(1);
   private readonly laid = new Float64Array(1);
   private backwards = false;
@@ -162,72 +163,52 @@ export class ArcWriter implements LatticeWriter {
     if (!path || path.length < 1e-9) return false;
     const scale = frame.baseScale;
     world.copy(frame.align).multiply(frame.baseQuaternion).multiply(frame.spin);
-    inverse.copy(world).invert();
     const a = this.layerAxis;
     const spacing = Math.abs(this.along[1]! - this.along[0]!) * (a === 0 ? scale.x : a === 1 ? scale.y : scale.z);
-    for (let i = 0; i < STEPS.length; i++) {
-      const out = points[i]!;
-      let u = frame.motion.progress + (STEPS[i]! * spacing) / path.length;
-      if (path.closed) u -= Math.floor(u);
-      anchor.progress = u < 0 ? 0 : u > 1 ? 1 : u;
-      if (anchor.progress === u) {
-        samplePathAt(path, anchor, out);
-        continue;
-      }
-      // Beyond an end, along the end's tangent.
-      samplePathAt(path, anchor, out, chord);
-      const beyond = (u - anchor.progress) * path.length;
-      out.x += chord.x * beyond;
-      out.y += chord.y * beyond;
-      out.z += chord.z * beyond;
-    }
-    // The object's own place: the point at no steps from it (STEPS[2]).
-    const here = points[2]!;
+    for (let i = 0; i < STEPS.length; i++) offsets[i] = STEPS[i]! * spacing;
+    samplePathOffsets(path, frame.motion, offsets, points);
+    const P = points, H = headings, sl = this.slices;
     // The fraction of the path's bending the object can take. First the headings, the object's
     // own (the chord between the middle anchors) among them: a chord folded back within one
     // spacing leaves no heading to turn to.
     let limit = Infinity;
     for (let k = 0; k < 5; k++) {
-      const h = k < 4 ? headings[k]!.copy(points[k + 1]!).sub(points[k]!) : heading.copy(points[ANCHOR + 2]!).sub(points[ANCHOR + 1]!);
-      const length = Math.sqrt(h.x * h.x + h.y * h.y + h.z * h.z);
+      const from = 3 * (k < 4 ? k : ANCHOR + 1), to = from + 3;
+      const hx = P[to]! - P[from]!, hy = P[to + 1]! - P[from + 1]!, hz = P[to + 2]! - P[from + 2]!;
+      const length = Math.sqrt(hx * hx + hy * hy + hz * hz);
       const open = (length / spacing - FOLDED_CHORD) / (STRAIGHT_CHORD - FOLDED_CHORD);
       if (open <= 0) return false;
       if (open < limit) limit = open;
-      h.x /= length;
-      h.y /= length;
-      h.z /= length;
+      H[3 * k] = hx / length;
+      H[3 * k + 1] = hy / length;
+      H[3 * k + 2] = hz / length;
     }
+    const Hx = H[12]!, Hy = H[13]!, Hz = H[14]!;
+    heading.fromArray(H, 12);
     // The Align Axis's end that leads along the path (an object going backwards leads with its
     // other end), and how far that axis is from the path: the arc fades out as it turns across it.
     axisWorld.copy(this.axis).applyQuaternion(world);
-    const facing = axisWorld.x * heading.x + axisWorld.y * heading.y + axisWorld.z * heading.z;
+    const facing = axisWorld.x * Hx + axisWorld.y * Hy + axisWorld.z * Hz;
     const backwards = facing < 0;
     if (backwards) axisWorld.negate();
     const along = ((backwards ? -facing : facing) - ACROSS_PATH) / (ALONG_PATH - ACROSS_PATH);
     if (along <= 0) return false;
     if (along < limit) limit = along;
-    quaternionFromUnitVectors(transfer, heading, axisWorld);
-    transferInverse.copy(transfer).invert();
-    // The turn of each slice from the object's heading, as a rotation vector (axis × angle), and
-    // in the layout its unit axis and half its angle.
+    // The turn of each slice from the object's heading: in the layout its unit axis (world, for
+    // now) and half its angle, and as a rotation vector (axis × angle) for the pairs below.
     for (let k = 0, b = 0; k < 4; k++, b += SLICE) {
-      const h = headings[k]!, v = turns[k]!;
-      v.copy(heading).cross(h);
-      const sin = Math.sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
-      const angle = Math.atan2(sin, heading.x * h.x + heading.y * h.y + heading.z * h.z);
-      if (sin > 1e-12) {
-        this.slices[b + 4] = v.x / sin;
-        this.slices[b + 5] = v.y / sin;
-        this.slices[b + 6] = v.z / sin;
-        v.x *= angle / sin;
-        v.y *= angle / sin;
-        v.z *= angle / sin;
-      } else {
-        this.slices[b + 4] = 1;
-        this.slices[b + 5] = 0;
-        this.slices[b + 6] = 0;
-      }
-      this.slices[b + 7] = angle / 2;
+      const hx = H[3 * k]!, hy = H[3 * k + 1]!, hz = H[3 * k + 2]!;
+      const vx = Hy * hz - Hz * hy, vy = Hz * hx - Hx * hz, vz = Hx * hy - Hy * hx;
+      const sin = Math.sqrt(vx * vx + vy * vy + vz * vz);
+      const angle = Math.atan2(sin, Hx * hx + Hy * hy + Hz * hz);
+      const turned = sin > 1e-12;
+      sl[b] = turned ? vx / sin : 1;
+      sl[b + 1] = turned ? vy / sin : 0;
+      sl[b + 2] = turned ? vz / sin : 0;
+      sl[b + 3] = angle / 2;
+      turns[3 * k] = turned ? vx * (angle / sin) : vx;
+      turns[3 * k + 1] = turned ? vy * (angle / sin) : vy;
+      turns[3 * k + 2] = turned ? vz * (angle / sin) : vz;
       // A path that doubles back under the object (a slice turned half round from its heading)
       // leaves no one way to turn it: the arc fades out on the last quarter turn before.
       const hairpin = (Math.PI - angle) / HAIRPIN;
@@ -240,14 +221,16 @@ export class ArcWriter implements LatticeWriter {
     // their headings, and more where the path twists.
     const thickness = Math.max(this.half[0]! * scale.x, this.half[1]! * scale.y, this.half[2]! * scale.z);
     for (let k = 0; k < 3; k++) {
-      chord.copy(points[ANCHOR + k + 1]!).sub(points[ANCHOR + k]!);
-      const c = Math.sqrt(chord.x * chord.x + chord.y * chord.y + chord.z * chord.z);
+      const e = 3 * (ANCHOR + k);
+      const dx = P[e + 3]! - P[e]!, dy = P[e + 4]! - P[e + 1]!, dz = P[e + 5]! - P[e + 2]!;
+      const c = Math.sqrt(dx * dx + dy * dy + dz * dz);
       if (c < spacing) {
         const shorter = MAX_SHORTENING / (1 - c / spacing);
         if (shorter < limit) limit = shorter;
       }
-      chord.copy(turns[k + 1]!).sub(turns[k]!);
-      const phi = Math.sqrt(chord.x * chord.x + chord.y * chord.y + chord.z * chord.z);
+      const t = 3 * k;
+      const tx = turns[t + 3]! - turns[t]!, ty = turns[t + 4]! - turns[t + 1]!, tz = turns[t + 5]! - turns[t + 2]!;
+      const phi = Math.sqrt(tx * tx + ty * ty + tz * tz);
       if (phi < 1e-9) continue;
       if (MAX_LAYER_TURN / phi < limit) limit = MAX_LAYER_TURN / phi;
       const bent = c / (FOLD_MARGIN * thickness * phi);
@@ -257,30 +240,42 @@ export class ArcWriter implements LatticeWriter {
     this.limit[0] = limit;
     this.backwards = backwards;
     scale.toArray(this.scale, 0);
-    // What laying the slices at a fraction needs: R⁻¹ F and F⁻¹ R for their turns, and per slice
-    // its turn (from the rotation vector above) and its chord.
-    before.copy(inverse).multiply(transfer).toArray(this.rotations, 0);
-    after.copy(transferInverse).multiply(world).toArray(this.rotations, 4);
+    // What laying the slices at a fraction needs, in the object frame: each slice's turn axis, its
+    // rest direction and its chord, turned by R⁻¹ F.
+    quaternionFromUnitVectors(transfer, heading, axisWorld);
+    toObject.copy(world).invert().multiply(transfer).toArray(this.rotation, 0);
+    const here = 3 * 2; // the object's own place: the point at no steps from it (STEPS[2])
     for (let k = 0, b = 0; k < 4; k++, b += SLICE) {
-      quaternionFromUnitVectors(turn, heading, headings[k]!).toArray(this.slices, b);
+      rotateInPlace(toObject, sl, b);
       const step = STEPS[ANCHOR + k]!;
-      restDirection.copy(heading);
-      if (step < 0) restDirection.negate();
-      restDirection.toArray(this.slices, b + 8);
-      chord.copy(points[ANCHOR + k]!).sub(here);
-      const reach = Math.sqrt(chord.x * chord.x + chord.y * chord.y + chord.z * chord.z);
+      const sign = step < 0 ? -1 : 1;
+      const rx = sign * Hx, ry = sign * Hy, rz = sign * Hz;
+      const e = 3 * (ANCHOR + k);
+      let dx = P[e]! - P[here]!, dy = P[e + 1]! - P[here + 1]!, dz = P[e + 2]! - P[here + 2]!;
+      const reach = Math.sqrt(dx * dx + dy * dy + dz * dz);
       if (reach > 1e-12) {
-        chord.x /= reach;
-        chord.y /= reach;
-        chord.z /= reach;
-      } else chord.copy(restDirection);
-      chord.toArray(this.slices, b + 11);
-      shift.copy(restDirection).cross(chord);
-      const sin = Math.sqrt(shift.x * shift.x + shift.y * shift.y + shift.z * shift.z);
-      this.slices[b + 14] = Math.atan2(sin, restDirection.x * chord.x + restDirection.y * chord.y + restDirection.z * chord.z);
-      this.slices[b + 15] = reach;
-      this.slices[b + 16] = Math.abs(step) * spacing;
-      this.slices[b + 17] = sin;
+        dx /= reach;
+        dy /= reach;
+        dz /= reach;
+      } else {
+        dx = rx;
+        dy = ry;
+        dz = rz;
+      }
+      sl[b + 4] = sl[b + 14] = rx;
+      sl[b + 5] = sl[b + 15] = ry;
+      sl[b + 6] = sl[b + 16] = rz;
+      sl[b + 7] = sl[b + 17] = dx;
+      sl[b + 8] = sl[b + 18] = dy;
+      sl[b + 9] = sl[b + 19] = dz;
+      const sx = ry * dz - rz * dy, sy = rz * dx - rx * dz, sz = rx * dy - ry * dx;
+      const sin = Math.sqrt(sx * sx + sy * sy + sz * sz);
+      sl[b + 10] = Math.atan2(sin, rx * dx + ry * dy + rz * dz);
+      sl[b + 11] = sin;
+      sl[b + 12] = reach;
+      sl[b + 13] = Math.abs(step) * spacing;
+      rotateInPlace(toObject, sl, b + 14);
+      rotateInPlace(toObject, sl, b + 17);
     }
     this.layFraction();
     this.lay(this.maps, 0);
@@ -324,8 +319,9 @@ export class ArcWriter implements LatticeWriter {
    * of its turn, and placed along its rest direction turned towards its chord by f of the angle
    * between, at its rest distance moved by f of the way to the chord's length. In the object
    * frame a slice's point w goes to K w + shift, K = S⁻¹ R⁻¹ F·turnᶠ·F⁻¹ R S and shift =
-   * S⁻¹ R⁻¹ F·chordᶠ + centre: its map (lattice-guard.ts) is K's columns across, less the identity,
-   * and its corner's displacement.
+   * S⁻¹ R⁻¹ F·chordᶠ + centre; the layout holds the turn's axis and the directions already turned
+   * by R⁻¹ F. Its map (lattice-guard.ts) is K's columns across, less the identity, and its
+   * corner's displacement.
    */
   private lay(out: Float64Array, offset: number): void {
     const f = fraction[0]!;
@@ -333,8 +329,7 @@ export class ArcWriter implements LatticeWriter {
     const a = this.layerAxis, p = (a + 1) % 3, q = (a + 2) % 3;
     const ep = this.extentP, eq = this.extentQ;
     const cx = this.center.x, cy = this.center.y, cz = this.center.z;
-    before.fromArray(this.rotations, 0);
-    after.fromArray(this.rotations, 4);
+    const sl = this.slices;
     for (let k = 0, b = 0; k < 4; k++, b += SLICE) {
       const slice = this.backwards ? 3 - this.order[k]! : this.order[k]!;
       const o = offset + 9 * slice;
@@ -342,44 +337,39 @@ export class ArcWriter implements LatticeWriter {
         for (let n = 0; n < 9; n++) out[o + n] = 0;
         continue;
       }
-      const sl = this.slices;
-      const reach = sl[b + 15]!, rest = sl[b + 16]!;
+      // turnᶠ: the same axis, f times the angle.
+      const half = f * sl[b + 3]!, sin = Math.sin(half);
+      const x = sl[b]! * sin, y = sl[b + 1]! * sin, z = sl[b + 2]! * sin, w = Math.cos(half);
+      // The rest direction turned towards the chord by f of the angle between (slerp).
+      const angle = sl[b + 10]!, sinAngle = sl[b + 11]!;
+      let ux: number, uy: number, uz: number;
       if (f === 1) {
-        turn.fromArray(sl, b);
-        chord.fromArray(sl, b + 11);
+        ux = sl[b + 17]!;
+        uy = sl[b + 18]!;
+        uz = sl[b + 19]!;
+      } else if (sinAngle > 1e-6) {
+        const u = Math.sin((1 - f) * angle) / sinAngle, v = Math.sin(f * angle) / sinAngle;
+        ux = u * sl[b + 14]! + v * sl[b + 17]!;
+        uy = u * sl[b + 15]! + v * sl[b + 18]!;
+        uz = u * sl[b + 16]! + v * sl[b + 19]!;
+      } else if (angle < 1) {
+        ux = sl[b + 14]!;
+        uy = sl[b + 15]!;
+        uz = sl[b + 16]!;
       } else {
-        // turnᶠ: the same axis, f times the angle.
-        const half = f * sl[b + 7]!, sin = Math.sin(half);
-        turn.x = sl[b + 4]! * sin;
-        turn.y = sl[b + 5]! * sin;
-        turn.z = sl[b + 6]! * sin;
-        turn.w = Math.cos(half);
-        // The rest direction turned towards the chord by f of the angle between (slerp).
-        const angle = sl[b + 14]!, sinAngle = sl[b + 17]!;
-        restDirection.fromArray(sl, b + 8);
-        if (sinAngle > 1e-6) {
-          const u = Math.sin((1 - f) * angle) / sinAngle, v = Math.sin(f * angle) / sinAngle;
-          chord.x = u * restDirection.x + v * sl[b + 11]!;
-          chord.y = u * restDirection.y + v * sl[b + 12]!;
-          chord.z = u * restDirection.z + v * sl[b + 13]!;
-        } else if (angle < 1) chord.copy(restDirection);
-        else {
-          // Half a turn: about any axis across.
-          chord.fromArray(sl, b + 11);
-          quaternionFromUnitVectors(chordTurn, restDirection, chord);
-          scaleTurn(chordTurn);
-          chord.copy(restDirection).applyQuaternion(chordTurn);
-        }
+        // Half a turn: about any axis across, chosen in the world, then turned to the object frame.
+        restDirection.fromArray(sl, b + 4);
+        chord.fromArray(sl, b + 7);
+        quaternionFromUnitVectors(chordTurn, restDirection, chord);
+        scaleTurn(chordTurn);
+        chord.copy(restDirection).applyQuaternion(chordTurn).applyQuaternion(toObject.fromArray(this.rotation));
+        ux = chord.x;
+        uy = chord.y;
+        uz = chord.z;
       }
-      turn.premultiply(before).multiply(after);
-      const length = rest + f * (reach - rest);
-      shift.x = chord.x * length;
-      shift.y = chord.y * length;
-      shift.z = chord.z * length;
-      shift.applyQuaternion(before);
-      const tx = shift.x / sx + cx, ty = shift.y / sy + cy, tz = shift.z / sz + cz;
+      const length = sl[b + 13]! + f * (sl[b + 12]! - sl[b + 13]!);
+      const tx = (ux * length) / sx + cx, ty = (uy * length) / sy + cy, tz = (uz * length) / sz + cz;
       // K = S⁻¹ M S, M the turn's rotation matrix (row r, column c: m_rc · s_c / s_r).
-      const x = turn.x, y = turn.y, z = turn.z, w = turn.w;
       const k00 = 1 - 2 * (y * y + z * z), k01 = (2 * (x * y - w * z) * sy) / sx, k02 = (2 * (x * z + w * y) * sz) / sx;
       const k10 = (2 * (x * y + w * z) * sx) / sy, k11 = 1 - 2 * (x * x + z * z), k12 = (2 * (y * z - w * x) * sz) / sy;
       const k20 = (2 * (x * z - w * y) * sx) / sz, k21 = (2 * (y * z + w * x) * sy) / sz, k22 = 1 - 2 * (x * x + y * y);
