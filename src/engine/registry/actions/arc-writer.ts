@@ -277,35 +277,29 @@ export class ArcWriter implements LatticeWriter {
       rotateInPlace(toObject, sl, b + 14);
       rotateInPlace(toObject, sl, b + 17);
     }
-    this.layFraction();
+    this.holdFraction();
+    this.laid[0] = fraction[0]!;
     this.lay(this.maps, 0);
     return true;
   }
 
-  /** Sets fraction[0] to this frame's amount held within the limit, and notes it as laid. */
-  private layFraction(): void {
+  /** Sets fraction[0] to this frame's amount, held within the limit, at the guard's share. */
+  private holdFraction(): void {
     let f = this.amount[0]!;
     const limit = this.limit[0]!;
     if (f > limit) f = limit;
     else if (f < -limit) f = -limit;
-    f *= this.share[0]!;
-    fraction[0] = f;
-    this.laid[0] = f;
+    fraction[0] = f * this.share[0]!;
   }
 
   /** Writes the slices' maps at this frame's amount (held within the limit) to `out` at `offset`. */
   layerMaps(out: Float64Array, offset: number): void {
-    let f = this.amount[0]!;
-    const limit = this.limit[0]!;
-    if (f > limit) f = limit;
-    else if (f < -limit) f = -limit;
-    f *= this.share[0]!;
-    if (f === this.laid[0]!) {
+    this.holdFraction();
+    if (fraction[0] === this.laid[0]!) {
       for (let n = 0; n < LAYER_MAPS; n++) out[offset + n] = this.maps[n]!;
       return;
     }
     // Another fraction (the guard's turn back): laid again, the frame's own kept.
-    fraction[0] = f;
     this.lay(out, offset);
   }
 
